@@ -1,0 +1,7 @@
+# app: the stemcut command-line program.
+add_library(stemcut_app STATIC scenario_reader.cpp lab_scenario.cpp commands.cpp)
+target_include_directories(stemcut_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stemcut_app PUBLIC stemcut_stem tomlplusplus::tomlplusplus)
+add_executable(stemcut main.cpp)
+target_link_libraries(stemcut PRIVATE stemcut_app CLI11::CLI11)
+set_target_properties(stemcut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,75 @@
+#pragma once
+// Parallel bonds (Potyondy & Cundall 2004 style, EDEM "Hertz-Mindlin with bonding"), exactly as
+// physics.md states them, with the I/J typo of the source paper corrected:
+//   A = pi R_B^2, I = pi R_B^4 / 4, J = pi R_B^4 / 2.
+// BondModel is constant per run (per-bond parameters); BondState is what the step changes.
+#include <functional>
+#include <vector>
+
+#include "sim/particles.hpp"
+#include "sim/types.hpp"
+
+namespace sim {
+
+struct BondParams {
+  double kn = 0;         // normal stiffness per unit area, N/m^3
+  double ks = 0;         // shear stiffness per unit area, N/m^3
+  double sigma_max = 0;  // normal (tensile) strength, Pa
+  double tau_max = 0;    // shear strength, Pa
+  double radius = 0;     // bond disk radius R_B, m
+};
+
+struct BondModel {
+  std::vector<int> i, j;                 // particle indices, i < j
+  std::vector<double> kn, ks, sigma_max, tau_max, radius;
+  std::vector<double> area, inertia, polar;  // A, I, J
+  int size() const { return static_cast<int>(i.size()); }
+  int add(int a, int b, const BondParams& p);
+  // Per particle, the bonds it belongs to (CSR), for a race-free, deterministic force gather.
+  std::vector<int> csr_start, csr_bond;
+  void build_csr(int n_particles);
+};
+
+enum class BreakMode : std::uint8_t { tension = 1, shear = 2 };
+
+struct BondBreakEvent {
+  std::int64_t step;
+  double time;          // s
+  std::int32_t bond;
+  std::int64_t id_i, id_j;
+  Vec3 midpoint;        // m
+  BreakMode mode;
+  double sigma, tau;    // Pa, at break
+};
+
+struct BondState {
+  std::vector<double> fn;   // normal force on j along n (tension < 0), N
+  std::vector<Vec3> ft;     // tangential force on j, N
+  std::vector<double> mn;   // twisting moment on j about n, N m
+  std::vector<Vec3> mt;     // bending moment on j, N m
+  std::vector<Vec3> n;      // unit normal i -> j at the last step
+  std::vector<std::uint8_t> intact;
+  // Per-step outputs of the bond stage, gathered per particle afterwards.
+  std::vector<Vec3> force_j, torque_i, torque_j;
+  std::vector<float> sigma, tau;  // current stresses, Pa (for output)
+  void init(const BondModel& m, const ParticleState& s);
+  int count_intact() const;
+};
+
+// Bonds between every pair whose centre distance is below the sum of their contact radii
+// (contact radius = factor x particle radius). Returns the number of bonds created.
+// `params_for(a, b)` gives each new bond its own parameters.
+int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState& ps,
+                 double contact_radius_factor,
+                 const std::function<BondParams(int, int)>& params_for);
+
+// Updates every intact bond for one step and records breaks. Forces are written to the
+// per-bond output arrays; call gather_bond_forces afterwards.
+void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
+                  std::int64_t step, double time, const ParticleModel& pm,
+                  std::vector<BondBreakEvent>& events);
+void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s);
+// Elastic energy stored in the intact bonds, J.
+double bond_energy(const BondModel& m, const BondState& b);
+
+}  // namespace sim

@@ -1,0 +1,310 @@
+#include "sim/h5_output.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace sim {
+
+namespace {
+
+struct BreakRow {
+  std::int64_t step;
+  double time;
+  std::int32_t bond;
+  std::int64_t id_i, id_j;
+  double x, y, z;
+  std::uint8_t mode;
+  double sigma, tau;
+};
+
+void check(herr_t e, const std::string& what) {
+  if (e < 0) throw UserError("HDF5 error while " + what);
+}
+
+hid_t make_extendible_2d(hid_t loc, const char* name, hsize_t ncol) {
+  hsize_t dims[2] = {0, ncol}, maxd[2] = {H5S_UNLIMITED, ncol}, chunk[2] = {1024, ncol};
+  hid_t space = H5Screate_simple(2, dims, maxd);
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, 2, chunk);
+  H5Pset_deflate(plist, 4);
+  hid_t d = H5Dcreate2(loc, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  H5Pclose(plist);
+  H5Sclose(space);
+  return d;
+}
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void write_double_attr(hid_t obj, const std::string& name, double v) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+template <class T>
+void write_1d(hid_t loc, const char* name, hid_t type, const std::vector<T>& v, const char* unit) {
+  hsize_t n = v.size();
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (n) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  if (unit) write_string_attr(d, "unit", unit);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+template <class T>
+void write_2d(hid_t loc, const char* name, hid_t type, const std::vector<T>& v, hsize_t ncol,
+              const char* unit) {
+  hsize_t dims[2] = {v.size() / ncol, ncol};
+  hid_t space = H5Screate_simple(2, dims, nullptr);
+  hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (!v.empty()) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  if (unit) write_string_attr(d, "unit", unit);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+std::string base_name(const std::string& p) {
+  const auto s = p.find_last_of('/');
+  return s == std::string::npos ? p : p.substr(s + 1);
+}
+
+}  // namespace
+
+H5Output::H5Output(const std::string& path, const std::vector<std::string>& cols,
+                   const std::vector<std::string>& units)
+    : path_(path), ncol_(cols.size()) {
+  xdmf_path_ = path_.substr(0, path_.size() - (path_.size() > 3 && path_.substr(path_.size() - 3) == ".h5" ? 3 : 0)) + ".xdmf";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw UserError("cannot create output file '" + path + "'");
+  write_string_attr(file_, "status", "running");
+  write_string_attr(file_, "format", "stemcut-run 1 (docs/output.md)");
+  curve_ = make_extendible_2d(file_, "curve", ncol_);
+  std::string c, u;
+  for (size_t k = 0; k < cols.size(); ++k) {
+    c += (k ? "," : "") + cols[k];
+    u += (k ? "," : "") + units[k];
+  }
+  write_string_attr(curve_, "columns", c);
+  write_string_attr(curve_, "units", u);
+  // bond_breaks: appendable compound table
+  break_type_ = H5Tcreate(H5T_COMPOUND, sizeof(BreakRow));
+  H5Tinsert(break_type_, "step", HOFFSET(BreakRow, step), H5T_NATIVE_INT64);
+  H5Tinsert(break_type_, "time", HOFFSET(BreakRow, time), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "bond", HOFFSET(BreakRow, bond), H5T_NATIVE_INT32);
+  H5Tinsert(break_type_, "id_i", HOFFSET(BreakRow, id_i), H5T_NATIVE_INT64);
+  H5Tinsert(break_type_, "id_j", HOFFSET(BreakRow, id_j), H5T_NATIVE_INT64);
+  H5Tinsert(break_type_, "x", HOFFSET(BreakRow, x), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "y", HOFFSET(BreakRow, y), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "z", HOFFSET(BreakRow, z), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "mode", HOFFSET(BreakRow, mode), H5T_NATIVE_UINT8);
+  H5Tinsert(break_type_, "sigma", HOFFSET(BreakRow, sigma), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "tau", HOFFSET(BreakRow, tau), H5T_NATIVE_DOUBLE);
+  hsize_t dims = 0, maxd = H5S_UNLIMITED, chunk = 512;
+  hid_t space = H5Screate_simple(1, &dims, &maxd);
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, 1, &chunk);
+  breaks_ = H5Dcreate2(file_, "bond_breaks", break_type_, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  H5Pclose(plist);
+  H5Sclose(space);
+  write_string_attr(breaks_, "units", "step:-,time:s,bond:-,id_i:-,id_j:-,x:m,y:m,z:m,mode:1=tension 2=shear,sigma:Pa,tau:Pa");
+  H5Gclose(H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  flush();
+}
+
+H5Output::~H5Output() {
+  if (file_ >= 0) {
+    try { finish("interrupted"); } catch (...) {}
+  }
+}
+
+void H5Output::set_attribute(const std::string& name, const std::string& value) {
+  write_string_attr(file_, name, value);
+}
+void H5Output::set_attribute(const std::string& name, double value) {
+  write_double_attr(file_, name, value);
+}
+
+void H5Output::write_static(const Simulation& s) {
+  const auto& m = s.model;
+  n_particles_ = m.size();
+  hid_t g = H5Gcreate2(file_, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  write_1d(g, "id", H5T_NATIVE_INT64, m.id, nullptr);
+  write_1d(g, "radius", H5T_NATIVE_DOUBLE, m.radius, "m");
+  write_1d(g, "mass", H5T_NATIVE_DOUBLE, m.mass, "kg");
+  write_1d(g, "material", H5T_NATIVE_INT32, m.material, nullptr);
+  std::vector<std::int32_t> tag(m.tag.begin(), m.tag.end());
+  write_1d(g, "tag", H5T_NATIVE_INT32, tag, nullptr);
+  std::vector<double> x0;
+  for (const auto& x : s.state.x) x0.insert(x0.end(), {x.x(), x.y(), x.z()});
+  write_2d(g, "initial_position", H5T_NATIVE_DOUBLE, x0, 3, "m");
+  H5Gclose(g);
+  const auto& b = s.bond_model;
+  g = H5Gcreate2(file_, "bonds", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::vector<std::int64_t> ids;
+  std::vector<std::int32_t> idx;
+  std::vector<double> len;
+  for (int k = 0; k < b.size(); ++k) {
+    ids.insert(ids.end(), {m.id[b.i[k]], m.id[b.j[k]]});
+    idx.insert(idx.end(), {b.i[k], b.j[k]});
+    len.push_back((s.state.x[b.j[k]] - s.state.x[b.i[k]]).norm());
+  }
+  write_2d(g, "particle_ids", H5T_NATIVE_INT64, ids, 2, nullptr);
+  write_2d(g, "particle_index", H5T_NATIVE_INT32, idx, 2, nullptr);
+  write_1d(g, "initial_length", H5T_NATIVE_DOUBLE, len, "m");
+  write_1d(g, "radius", H5T_NATIVE_DOUBLE, b.radius, "m");
+  write_1d(g, "normal_stiffness", H5T_NATIVE_DOUBLE, b.kn, "N/m^3");
+  write_1d(g, "shear_stiffness", H5T_NATIVE_DOUBLE, b.ks, "N/m^3");
+  write_1d(g, "normal_strength", H5T_NATIVE_DOUBLE, b.sigma_max, "Pa");
+  write_1d(g, "shear_strength", H5T_NATIVE_DOUBLE, b.tau_max, "Pa");
+  H5Gclose(g);
+  flush();
+}
+
+void H5Output::append_curve(const std::vector<double>& row) {
+  if (row.size() != ncol_) throw std::logic_error("curve row has the wrong number of columns");
+  curve_buf_.insert(curve_buf_.end(), row.begin(), row.end());
+  if (curve_buf_.size() >= 256 * ncol_) flush();
+}
+
+void H5Output::append_breaks(const std::vector<BondBreakEvent>& events) {
+  if (events.empty()) return;
+  std::vector<BreakRow> rows;
+  for (const auto& e : events)
+    rows.push_back({e.step, e.time, e.bond, e.id_i, e.id_j, e.midpoint.x(), e.midpoint.y(),
+                    e.midpoint.z(), static_cast<std::uint8_t>(e.mode), e.sigma, e.tau});
+  hsize_t n = break_rows_ + rows.size();
+  check(H5Dset_extent(breaks_, &n), "extending bond_breaks");
+  hid_t fs = H5Dget_space(breaks_);
+  hsize_t start = break_rows_, count = rows.size();
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+  hid_t ms = H5Screate_simple(1, &count, nullptr);
+  check(H5Dwrite(breaks_, break_type_, ms, fs, H5P_DEFAULT, rows.data()), "writing bond_breaks");
+  H5Sclose(ms);
+  H5Sclose(fs);
+  break_rows_ = n;
+}
+
+void H5Output::flush() {
+  if (!curve_buf_.empty()) {
+    const hsize_t add = curve_buf_.size() / ncol_;
+    hsize_t dims[2] = {curve_rows_ + add, ncol_};
+    check(H5Dset_extent(curve_, dims), "extending curve");
+    hid_t fs = H5Dget_space(curve_);
+    hsize_t start[2] = {curve_rows_, 0}, count[2] = {add, ncol_};
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hid_t ms = H5Screate_simple(2, count, nullptr);
+    check(H5Dwrite(curve_, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, curve_buf_.data()), "writing curve");
+    H5Sclose(ms);
+    H5Sclose(fs);
+    curve_rows_ += add;
+    curve_buf_.clear();
+  }
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void H5Output::write_snapshot(const Simulation& s) {
+  char name[32];
+  std::snprintf(name, sizeof name, "snapshots/%06d", n_snap_);
+  hid_t g = H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  write_double_attr(g, "time", s.time);
+  write_double_attr(g, "step", static_cast<double>(s.step_count));
+  std::vector<double> x, v, w, f;
+  for (int p = 0; p < s.model.size(); ++p) {
+    x.insert(x.end(), {s.state.x[p].x(), s.state.x[p].y(), s.state.x[p].z()});
+    v.insert(v.end(), {s.state.v[p].x(), s.state.v[p].y(), s.state.v[p].z()});
+    w.insert(w.end(), {s.state.w[p].x(), s.state.w[p].y(), s.state.w[p].z()});
+  }
+  write_2d(g, "position", H5T_NATIVE_DOUBLE, x, 3, "m");
+  write_2d(g, "velocity", H5T_NATIVE_DOUBLE, v, 3, "m/s");
+  write_2d(g, "angular_velocity", H5T_NATIVE_DOUBLE, w, 3, "rad/s");
+  std::vector<std::int32_t> bonds;
+  std::vector<float> sigma;
+  for (int k = 0; k < s.bond_model.size(); ++k)
+    if (s.bonds.intact[k]) {
+      bonds.insert(bonds.end(), {s.bond_model.i[k], s.bond_model.j[k]});
+      sigma.push_back(s.bonds.sigma[k]);
+    }
+  write_2d(g, "intact_bonds", H5T_NATIVE_INT32, bonds, 2, nullptr);
+  write_1d(g, "intact_bond_sigma", H5T_NATIVE_FLOAT, sigma, "Pa");
+  H5Gclose(g);
+  snap_time_.push_back(s.time);
+  snap_bonds_.push_back(static_cast<int>(bonds.size() / 2));
+  ++n_snap_;
+  write_xdmf();
+  flush();
+}
+
+void H5Output::write_xdmf() {
+  // Two temporal collections (particles as points, intact bonds as lines) over the same
+  // HDF5 datasets; ParaView's Xdmf3 reader opens both.
+  const std::string h5 = base_name(path_);
+  const int n = n_particles_;
+  std::ofstream o(xdmf_path_ + ".tmp");
+  o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
+  for (int kind = 0; kind < 2; ++kind) {
+    o << "<Grid Name=\"" << (kind == 0 ? "particles" : "bonds")
+      << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (int k = 0; k < n_snap_; ++k) {
+      char g[32];
+      std::snprintf(g, sizeof g, "/snapshots/%06d", k);
+      o << " <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n  <Time Value=\"" << snap_time_[k] << "\"/>\n";
+      if (kind == 0) {
+        o << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
+      } else {
+        o << "  <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << snap_bonds_[k] << "\">\n"
+          << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << snap_bonds_[k] << " 2\">"
+          << h5 << ":" << g << "/intact_bonds</DataItem>\n  </Topology>\n";
+      }
+      o << "  <Geometry GeometryType=\"XYZ\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\""
+        << n << " 3\">" << h5 << ":" << g << "/position</DataItem>\n  </Geometry>\n";
+      if (kind == 0) {
+        o << "  <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\""
+          << n << "\">" << h5 << ":/particles/radius</DataItem>\n  </Attribute>\n";
+        o << "  <Attribute Name=\"tag\" AttributeType=\"Scalar\" Center=\"Node\">\n   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\""
+          << n << "\">" << h5 << ":/particles/tag</DataItem>\n  </Attribute>\n";
+        o << "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\""
+          << n << " 3\">" << h5 << ":" << g << "/velocity</DataItem>\n  </Attribute>\n";
+      } else {
+        o << "  <Attribute Name=\"sigma\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
+          << snap_bonds_[k] << "\">" << h5 << ":" << g << "/intact_bond_sigma</DataItem>\n  </Attribute>\n";
+      }
+      o << " </Grid>\n";
+    }
+    o << "</Grid>\n";
+  }
+  o << "</Domain>\n</Xdmf>\n";
+  o.close();
+  std::rename((xdmf_path_ + ".tmp").c_str(), xdmf_path_.c_str());
+}
+
+void H5Output::finish(const std::string& status) {
+  if (file_ < 0) return;
+  flush();
+  write_string_attr(file_, "status", status);
+  H5Dclose(curve_);
+  H5Dclose(breaks_);
+  H5Tclose(break_type_);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  H5Fclose(file_);
+  file_ = -1;
+}
+
+}  // namespace sim

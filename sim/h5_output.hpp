@@ -1,0 +1,45 @@
+#pragma once
+// The run file: one HDF5 file per run (layout in docs/output.md) and an XDMF file beside it
+// for ParaView. Every append is flushed, and the root attribute `status` reads "running" until
+// the run ends, so a crashed or interrupted run leaves a readable file that says so.
+#include <string>
+#include <vector>
+
+#include "sim/simulation.hpp"
+
+namespace sim {
+
+class H5Output {
+ public:
+  H5Output(const std::string& path, const std::vector<std::string>& curve_columns,
+           const std::vector<std::string>& curve_units);
+  ~H5Output();
+  H5Output(const H5Output&) = delete;
+  H5Output& operator=(const H5Output&) = delete;
+
+  void set_attribute(const std::string& name, const std::string& value);
+  void set_attribute(const std::string& name, double value);
+  void write_static(const Simulation& s);        // particles and the initial bond topology
+  void append_curve(const std::vector<double>& row);
+  void append_breaks(const std::vector<BondBreakEvent>& events);
+  void write_snapshot(const Simulation& s);      // positions, velocities, intact bonds
+  void flush();
+  void finish(const std::string& status);        // "complete", "interrupted", "failed: ..."
+  const std::string& path() const { return path_; }
+  int snapshots() const { return n_snap_; }
+
+ private:
+  void write_xdmf();
+  std::string path_, xdmf_path_;
+  long file_ = -1;
+  long curve_ = -1, breaks_ = -1, break_type_ = -1;
+  size_t ncol_ = 0;
+  unsigned long long curve_rows_ = 0, break_rows_ = 0;
+  std::vector<double> curve_buf_;
+  int n_snap_ = 0;
+  int n_particles_ = 0;
+  std::vector<double> snap_time_;
+  std::vector<int> snap_bonds_;
+};
+
+}  // namespace sim

@@ -1,0 +1,12 @@
+#pragma once
+// Triangle meshes from files (STL, OBJ, ... anything assimp reads), scaled to metres.
+#include <memory>
+#include <string>
+
+#include "sim/triangle_mesh.hpp"
+
+namespace sim {
+// `length_unit` is the size of one file unit in metres (1e-3 for a CAD export in mm).
+// Throws UserError naming the file if it is missing, unreadable or holds no triangles.
+std::shared_ptr<TriangleMesh> load_mesh(const std::string& path, double length_unit);
+}  // namespace sim

@@ -1,0 +1,363 @@
+#include "sim/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/hertz_mindlin.hpp"
+
+namespace sim {
+
+int Simulation::add_wall(Wall w) {
+  walls.push_back(std::move(w));
+  return static_cast<int>(walls.size()) - 1;
+}
+
+TimeStepReport Simulation::stable_time_step() const {
+  TimeStepReport r;
+  r.rayleigh = r.bond_translation = r.bond_rotation = 1e300;
+  const int n = model.size();
+  // Rayleigh step for Hertz contact: pi R sqrt(rho / G) / (0.1631 nu + 0.8766)
+  for (int p = 0; p < n; ++p) {
+    const Material& m = materials[model.material[p]];
+    const double rho = model.mass[p] / (4.0 / 3.0 * kPi * std::pow(model.radius[p], 3));
+    const double tr = kPi * model.radius[p] * std::sqrt(rho / m.shear_modulus()) /
+                      (0.1631 * m.poisson + 0.8766);
+    r.rayleigh = std::min(r.rayleigh, tr);
+  }
+  // Bond limits: sqrt(m / sum k) translational (k_n A, k_s A) and sqrt(I_p / sum k_rot)
+  // rotational (k_n I, k_s J, and the shear spring's lever arm k_s A (L/2)^2).
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  for (int b = 0; b < bond_model.size(); ++b) {
+    const int i = bond_model.i[b], j = bond_model.j[b];
+    const double A = bond_model.area[b];
+    const double half = 0.5 * (state.x[j] - state.x[i]).norm();
+    const double k_lin = (bond_model.kn[b] + bond_model.ks[b]) * A;
+    const double k_rot = bond_model.kn[b] * bond_model.inertia[b] +
+                         bond_model.ks[b] * bond_model.polar[b] +
+                         bond_model.ks[b] * A * half * half;
+    kt[i] += k_lin; kt[j] += k_lin;
+    kr[i] += k_rot; kr[j] += k_rot;
+  }
+  for (int p = 0; p < n; ++p) {
+    if (kt[p] > 0) r.bond_translation = std::min(r.bond_translation, std::sqrt(model.mass[p] / kt[p]));
+    if (kr[p] > 0) r.bond_rotation = std::min(r.bond_rotation, std::sqrt(model.inertia[p] / kr[p]));
+  }
+  const double a = settings.rayleigh_fraction * r.rayleigh;
+  const double b = settings.bond_fraction * std::min(r.bond_translation, r.bond_rotation);
+  r.chosen = std::min(a, b);
+  r.limited_by = a <= b ? "Rayleigh (Hertz contact)"
+                        : (r.bond_translation <= r.bond_rotation ? "bond (translation)"
+                                                                 : "bond (rotation)");
+  return r;
+}
+
+TimeStepReport Simulation::prepare() {
+  materials.finalize();
+  if (settings.threads > 0) omp_set_num_threads(settings.threads);
+  const int n = model.size();
+  if (static_cast<int>(state.x.size()) != n) throw UserError("particle state and model differ in size");
+  state.f.assign(n, Vec3::Zero());
+  state.t.assign(n, Vec3::Zero());
+  if (bonds.intact.size() != static_cast<size_t>(bond_model.size())) bonds.init(bond_model, state);
+  if (bond_model.csr_start.empty()) bond_model.build_csr(n);
+  TimeStepReport r = stable_time_step();
+  if (settings.dt > 0) {
+    r.chosen = settings.dt;
+    r.limited_by = "set by the scenario";
+  }
+  dt = r.chosen;
+  if (!(dt > 0) || !std::isfinite(dt)) throw UserError("no valid time step could be formed");
+  double rmax = 0;
+  for (double rr : model.radius) rmax = std::max(rmax, rr);
+  skin_ = settings.skin > 0 ? settings.skin : 0.2 * rmax;
+  slot_out_.assign(walls.size(), {});
+  rebuild();
+  // Forces at t = 0, so that the first half kick uses them.
+  zero_forces();
+  pair_contacts();
+  wall_contacts();
+  gather_bond_forces(bond_model, bonds, state);  // bonds start stress-free: zero
+  return r;
+}
+
+void Simulation::move_walls() {
+  const double t_mid = time + 0.5 * dt;
+  for (auto& w : walls) {
+    if (!w.external_motion) {
+      const double f = w.motion.factor(t_mid);
+      w.velocity = f * w.motion.velocity;
+      w.angular_velocity = f * w.motion.angular;
+    }
+    w.origin += w.velocity * dt;
+    w.displacement += w.velocity * dt;
+    const double wn = w.angular_velocity.norm();
+    if (wn > 0)
+      w.orientation = (Quat(Eigen::AngleAxisd(wn * dt, w.angular_velocity / wn)) * w.orientation).normalized();
+  }
+}
+
+void Simulation::maybe_rebuild() {
+  double d2max = 0;
+  const int n = model.size();
+#pragma omp parallel for reduction(max : d2max) schedule(static)
+  for (int p = 0; p < n; ++p) d2max = std::max(d2max, (state.x[p] - x_at_build_[p]).squaredNorm());
+  const double dmax = std::sqrt(d2max);
+  double wmax = 0;
+  for (const auto& w : walls) wmax = std::max(wmax, w.moved_since_build());
+  if (2 * dmax >= skin_ || dmax + wmax >= skin_) rebuild();
+}
+
+void Simulation::rebuild() {
+  // New pair list; carry the tangential history of pairs that persist (both lists sorted).
+  std::vector<std::pair<int, int>> old_pairs;
+  old_pairs.swap(pairs_);
+  std::vector<Vec3> old_hist;
+  old_hist.swap(pair_hist_);
+  std::vector<std::uint8_t> old_touch;
+  old_touch.swap(pair_touch_);
+  grid_.build(state.x, model.radius, skin_, pairs_);
+  const size_t np = pairs_.size();
+  pair_hist_.assign(np, Vec3::Zero());
+  pair_touch_.assign(np, 0);
+  for (size_t a = 0, b = 0; a < np && b < old_pairs.size();) {
+    if (pairs_[a] == old_pairs[b]) {
+      pair_hist_[a] = old_hist[b];
+      pair_touch_[a] = old_touch[b];
+      ++a; ++b;
+    } else if (pairs_[a] < old_pairs[b]) {
+      ++a;
+    } else {
+      ++b;
+    }
+  }
+  pair_force_j_.assign(np, Vec3::Zero());
+  pair_torque_i_.assign(np, Vec3::Zero());
+  pair_torque_j_.assign(np, Vec3::Zero());
+  const int n = model.size();
+  pair_csr_start_.assign(n + 1, 0);
+  for (auto [i, j] : pairs_) { ++pair_csr_start_[i + 1]; ++pair_csr_start_[j + 1]; }
+  for (int p = 0; p < n; ++p) pair_csr_start_[p + 1] += pair_csr_start_[p];
+  pair_csr_.resize(2 * np);
+  std::vector<int> fill(pair_csr_start_.begin(), pair_csr_start_.end() - 1);
+  for (size_t k = 0; k < np; ++k) {
+    pair_csr_[fill[pairs_[k].first]++] = static_cast<int>(k);
+    pair_csr_[fill[pairs_[k].second]++] = static_cast<int>(k);
+  }
+  x_at_build_ = state.x;
+  // Wall candidate lists: particles within the skin of each wall, history kept by particle.
+  for (size_t wi = 0; wi < walls.size(); ++wi) {
+    Wall& w = walls[wi];
+    std::vector<WallContactSlot> old;
+    old.swap(w.slots);
+    std::vector<char> near(n, 0);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int p = 0; p < n; ++p) near[p] = wall_near(w, state.x[p], model.radius[p], skin_);
+    size_t b = 0;
+    for (int p = 0; p < n; ++p) {
+      if (!near[p]) continue;
+      WallContactSlot s;
+      s.particle = p;
+      while (b < old.size() && old[b].particle < p) ++b;
+      if (b < old.size() && old[b].particle == p) s = old[b];
+      w.slots.push_back(s);
+    }
+    w.origin_at_build = w.origin;
+    w.orientation_at_build = w.orientation;
+    slot_out_[wi].assign(w.slots.size(), SlotOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  }
+}
+
+void Simulation::zero_forces() {
+  const int n = model.size();
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < n; ++p) {
+    state.f[p] = model.mass[p] * settings.gravity;
+    state.t[p].setZero();
+  }
+}
+
+void Simulation::pair_contacts() {
+  const long np = static_cast<long>(pairs_.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < np; ++k) {
+    const int i = pairs_[k].first, j = pairs_[k].second;
+    const Vec3 d = state.x[j] - state.x[i];
+    const double ri = model.radius[i], rj = model.radius[j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= (ri + rj) * (ri + rj)) {
+      if (pair_touch_[k]) {
+        pair_touch_[k] = 0;
+        pair_hist_[k].setZero();
+        pair_force_j_[k].setZero();
+        pair_torque_i_[k].setZero();
+        pair_torque_j_[k].setZero();
+      }
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const double delta = ri + rj - dist;
+    const Vec3 n = d / dist;
+    const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;  // centre to contact point
+    const Vec3 vrel = state.v[j] - state.v[i] - (aj * state.w[j] + ai * state.w[i]).cross(n);
+    const PairProps& pp = materials.pair(model.material[i], model.material[j]);
+    ContactInput in{n, delta, vrel, ri * rj / (ri + rj),
+                    model.mass[i] * model.mass[j] / (model.mass[i] + model.mass[j])};
+    pair_touch_[k] = 1;
+    const ContactOutput out = hertz_mindlin(in, pp, dt, pair_hist_[k]);
+    pair_force_j_[k] = out.force;
+    pair_torque_j_[k] = (-aj * n).cross(out.force) +
+                        rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
+    pair_torque_i_[k] = (ai * n).cross(-out.force) +
+                        rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
+  }
+  const int n = model.size();
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < n; ++p) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
+      const int k = pair_csr_[q];
+      if (!pair_touch_[k]) continue;
+      if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
+      else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
+    }
+    state.f[p] += f;
+    state.t[p] += t;
+  }
+}
+
+void Simulation::wall_contacts() {
+  for (size_t wi = 0; wi < walls.size(); ++wi) {
+    Wall& w = walls[wi];
+    const long ns = static_cast<long>(w.slots.size());
+    auto& out = slot_out_[wi];
+#pragma omp parallel for schedule(dynamic, 16) if (w.kind == WallKind::mesh)
+    for (long s = 0; s < ns; ++s) {
+      WallContactSlot& slot = w.slots[s];
+      const int p = slot.particle;
+      WallHit hits[4];
+      const int nh = wall_hits(w, state.x[p], model.radius[p], hits);
+      Vec3 new_normal[4], new_hist[4];
+      SlotOut o{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      const PairProps& pp = materials.pair(model.material[p], w.material);
+      for (int h = 0; h < nh; ++h) {
+        // carry the tangential history of the contact with the nearest normal last step
+        Vec3 hist = Vec3::Zero();
+        double best = 0.9;
+        for (int q = 0; q < slot.n_hist; ++q)
+          if (slot.normal[q].dot(hits[h].normal) > best) { best = slot.normal[q].dot(hits[h].normal); hist = slot.hist[q]; }
+        const Vec3& n = hits[h].normal;
+        const double a = model.radius[p] - 0.5 * hits[h].overlap;
+        const Vec3 vrel = state.v[p] + state.w[p].cross(-a * n) - w.point_velocity(hits[h].point);
+        ContactInput in{n, hits[h].overlap, vrel, model.radius[p], model.mass[p]};
+        const ContactOutput co = hertz_mindlin(in, pp, dt, hist);
+        o.f += co.force;
+        o.t += (-a * n).cross(co.force) +
+               rolling_torque(pp.mu_r, co.fn_abs, model.radius[p], state.w[p], model.inertia[p], dt);
+        o.wall_t += (hits[h].point - w.origin).cross(-co.force);
+        new_normal[h] = n;
+        new_hist[h] = hist;
+      }
+      slot.n_hist = nh;
+      for (int h = 0; h < nh; ++h) { slot.normal[h] = new_normal[h]; slot.hist[h] = new_hist[h]; }
+      out[s] = o;
+    }
+    Vec3 wf = Vec3::Zero(), wt = Vec3::Zero();
+    for (long s = 0; s < ns; ++s) {
+      const int p = w.slots[s].particle;
+      state.f[p] += out[s].f;
+      state.t[p] += out[s].t;
+      wf -= out[s].f;
+      wt += out[s].wall_t;
+    }
+    w.force = wf;
+    w.torque = wt;
+  }
+}
+
+void Simulation::apply_damping_and_kick() {
+  const int n = model.size();
+  const double a = settings.local_damping;
+  const double h = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < n; ++p) {
+    if (a > 0) {
+      // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall
+      // 2004, eq. 1); it removes kinetic energy without touching the static equilibrium.
+      for (int d = 0; d < 3; ++d) {
+        const double v = state.v[p][d], w = state.w[p][d];
+        state.f[p][d] -= a * std::abs(state.f[p][d]) * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+        state.t[p][d] -= a * std::abs(state.t[p][d]) * (w > 0 ? 1.0 : w < 0 ? -1.0 : 0.0);
+      }
+    }
+    state.v[p] += h * model.inv_mass[p] * state.f[p];
+    state.w[p] += h * model.inv_inertia[p] * state.t[p];
+  }
+}
+
+void Simulation::check_blow_up() {
+  const int n = model.size();
+  double vmax = 0;
+  bool bad = false;
+  for (int p = 0; p < n; ++p) {
+    const double v2 = state.v[p].squaredNorm();
+    if (!std::isfinite(v2) || !state.x[p].allFinite()) { bad = true; break; }
+    vmax = std::max(vmax, v2);
+  }
+  vmax = std::sqrt(vmax);
+  if (bad || vmax > settings.max_speed) {
+    std::ostringstream m;
+    m << "the run blew up at step " << step_count << " (t = " << time << " s): ";
+    if (bad) m << "a particle position or velocity is NaN/inf";
+    else m << "a particle moves at " << vmax << " m/s (limit solver.max_speed = " << settings.max_speed << " m/s)";
+    m << ". Likely cause: the time step (" << dt << " s) is too large for the stiffest bond or "
+      << "contact (lower solver.time_step or the safety fractions), or particles overlap at the start.";
+    throw UserError(m.str());
+  }
+}
+
+void Simulation::step() {
+  const int n = model.size();
+  const double h = 0.5 * dt;
+  // Stage 1: first half kick and drift (velocity Verlet).
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < n; ++p) {
+    state.v[p] += h * model.inv_mass[p] * state.f[p];
+    state.w[p] += h * model.inv_inertia[p] * state.t[p];
+    state.x[p] += dt * state.v[p];
+  }
+  // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
+  move_walls();
+  maybe_rebuild();
+  // Stage 3: forces at the new positions. The incremental laws use the mid-step velocities,
+  // which makes their displacement increments exact: v_half dt = x(t+dt) - x(t).
+  zero_forces();
+  pair_contacts();
+  wall_contacts();
+  new_breaks.clear();
+  update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks);
+  total_breaks += static_cast<std::int64_t>(new_breaks.size());
+  gather_bond_forces(bond_model, bonds, state);
+  // Stage 4: damping, second half kick.
+  apply_damping_and_kick();
+  ++step_count;
+  time += dt;
+  if (step_count % settings.check_interval == 0) check_blow_up();
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  for (int p = 0; p < model.size(); ++p)
+    e += 0.5 * model.mass[p] * state.v[p].squaredNorm() + 0.5 * model.inertia[p] * state.w[p].squaredNorm();
+  return e;
+}
+
+int Simulation::contact_count() const {
+  int c = 0;
+  for (auto t : pair_touch_) c += t;
+  return c;
+}
+
+}  // namespace sim

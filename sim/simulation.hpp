@@ -1,0 +1,83 @@
+#pragma once
+// The DEM world: constant model data, mutable state, and the step as named stages
+// (docs/engine.md). Knows nothing of stems or machines.
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "sim/bonds.hpp"
+#include "sim/material.hpp"
+#include "sim/neighbor_grid.hpp"
+#include "sim/particles.hpp"
+#include "sim/walls.hpp"
+
+namespace sim {
+
+struct SolverSettings {
+  double dt = 0;               // s; 0 = computed by stable_time_step()
+  double rayleigh_fraction = 0.2;  // of the Rayleigh step (EDEM advice for dense packings)
+  double bond_fraction = 0.5;      // of sqrt(m / sum k) over a particle's bonds
+  Vec3 gravity = Vec3(0, 0, -9.81);  // m/s^2
+  double local_damping = 0;    // Cundall local (non-viscous) damping coefficient, 0..1
+  double skin = 0;             // m; 0 = 0.2 x the largest particle radius
+  int threads = 0;             // 0 = all cores
+  double max_speed = 200;      // m/s; faster means the run blew up
+  int check_interval = 200;    // steps between blow-up checks
+};
+
+// Why the time step is what it is (printed by every run).
+struct TimeStepReport {
+  double rayleigh = 0, bond_translation = 0, bond_rotation = 0, chosen = 0;
+  const char* limited_by = "";
+};
+
+class Simulation {
+ public:
+  MaterialTable materials;
+  ParticleModel model;
+  ParticleState state;
+  BondModel bond_model;
+  BondState bonds;
+  std::vector<Wall> walls;
+  SolverSettings settings;
+
+  std::int64_t step_count = 0;
+  double time = 0;
+  double dt = 0;
+  std::vector<BondBreakEvent> new_breaks;  // breaks of the last step, in bond order
+  std::int64_t total_breaks = 0;
+
+  // Call once the particles, bonds and walls are in place.
+  TimeStepReport prepare();
+  // One step: kick, drift, walls, neighbours, forces (contacts, walls, bonds), damping, kick.
+  void step();
+  int add_wall(Wall w);
+  double kinetic_energy() const;
+  int contact_count() const;  // particle-particle pairs in contact now
+
+  // Stable-step estimate (physics.md, "Stable time step").
+  TimeStepReport stable_time_step() const;
+
+ private:
+  void move_walls();
+  void maybe_rebuild();
+  void rebuild();
+  void zero_forces();
+  void pair_contacts();
+  void wall_contacts();
+  void apply_damping_and_kick();
+  void check_blow_up();
+
+  NeighborGrid grid_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<Vec3> pair_hist_;
+  std::vector<Vec3> pair_force_j_, pair_torque_i_, pair_torque_j_;
+  std::vector<std::uint8_t> pair_touch_;
+  std::vector<int> pair_csr_start_, pair_csr_;
+  std::vector<Vec3> x_at_build_;
+  double skin_ = 0;
+  struct SlotOut { Vec3 f, t, wall_t; };
+  std::vector<std::vector<SlotOut>> slot_out_;
+};
+
+}  // namespace sim

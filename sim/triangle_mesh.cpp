@@ -1,0 +1,159 @@
+#include "sim/triangle_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/sphere.h>
+
+namespace sim {
+
+struct FclMeshData {
+  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
+};
+
+TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<std::array<int, 3>> triangles,
+                           std::string source)
+    : vertices_(std::move(vertices)), triangles_(std::move(triangles)), source_(std::move(source)) {
+  if (vertices_.empty() || triangles_.empty())
+    throw UserError("mesh '" + source_ + "' has no triangles");
+  for (const auto& t : triangles_)
+    for (int v : t)
+      if (v < 0 || v >= static_cast<int>(vertices_.size()))
+        throw UserError("mesh '" + source_ + "' has a triangle with a bad vertex index");
+  for (const auto& v : vertices_) bounding_radius_ = std::max(bounding_radius_, v.norm());
+  fcl_ = std::make_unique<FclMeshData>();
+  fcl_->bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> pts(vertices_.begin(), vertices_.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(triangles_.size());
+  for (const auto& t : triangles_) tris.emplace_back(t[0], t[1], t[2]);
+  fcl_->bvh->beginModel();
+  fcl_->bvh->addSubModel(pts, tris);
+  fcl_->bvh->endModel();
+}
+
+TriangleMesh::~TriangleMesh() = default;
+
+void TriangleMesh::candidates(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
+                              std::vector<int>& tris) const {
+  fcl::Transform3d tm = fcl::Transform3d::Identity();
+  tm.linear() = rot;
+  tm.translation() = trans;
+  fcl::Transform3d ts = fcl::Transform3d::Identity();
+  ts.translation() = c;
+  fcl::Sphered sphere(r);
+  // Boolean triangle tests only (enable_contact = false); each hit carries the triangle id.
+  fcl::CollisionRequestd req(4096, false);
+  fcl::CollisionResultd res;
+  fcl::collide(fcl_->bvh.get(), tm, &sphere, ts, req, res);
+  tris.clear();
+  for (size_t k = 0; k < res.numContacts(); ++k) tris.push_back(static_cast<int>(res.getContact(k).b1));
+  std::sort(tris.begin(), tris.end());
+  tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+}
+
+bool TriangleMesh::near(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
+                        double margin) const {
+  if ((c - trans).norm() > bounding_radius_ + r + margin) return false;
+  std::vector<int> t;
+  candidates(rot, trans, c, r + margin, t);
+  return !t.empty();
+}
+
+Feature closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                                  Vec3& q, int& e0, int& e1) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) { q = a; e0 = e1 = 0; return Feature::vertex; }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) { q = b; e0 = e1 = 1; return Feature::vertex; }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    q = a + d1 / (d1 - d3) * ab; e0 = 0; e1 = 1; return Feature::edge;
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) { q = c; e0 = e1 = 2; return Feature::vertex; }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    q = a + d2 / (d2 - d6) * ac; e0 = 0; e1 = 2; return Feature::edge;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    q = b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b); e0 = 1; e1 = 2; return Feature::edge;
+  }
+  const double den = 1.0 / (va + vb + vc);
+  q = a + ab * (vb * den) + ac * (vc * den);
+  e0 = e1 = -1;
+  return Feature::face;
+}
+
+void TriangleMesh::sphere_contacts(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
+                                   std::vector<TriangleHit>& out) const {
+  out.clear();
+  if ((c - trans).norm() > bounding_radius_ + r) return;
+  thread_local std::vector<int> tris;
+  // A slightly larger query sphere so that FCL's tolerance never drops a grazing triangle.
+  candidates(rot, trans, c, r * (1 + 1e-6), tris);
+  if (tris.empty()) return;
+  const Vec3 cl = rot.transpose() * (c - trans);  // the sphere centre in the mesh frame
+  thread_local std::vector<TriangleHit> hits;
+  hits.clear();
+  for (int t : tris) {
+    const auto& tri = triangles_[t];
+    Vec3 q;
+    int e0, e1;
+    const Feature f = closest_point_on_triangle(cl, vertices_[tri[0]], vertices_[tri[1]],
+                                                vertices_[tri[2]], q, e0, e1);
+    const double dist = (cl - q).norm();
+    if (dist >= r || dist == 0.0) continue;
+    TriangleHit h;
+    h.triangle = t;
+    h.point = rot * q + trans;
+    h.normal = rot * ((cl - q) / dist);
+    h.distance = dist;
+    h.feature = f;
+    h.va = f == Feature::face ? -1 : tri[e0];
+    h.vb = f == Feature::face ? -1 : tri[e1];
+    hits.push_back(h);
+  }
+  std::sort(hits.begin(), hits.end(), [](const TriangleHit& a, const TriangleHit& b) {
+    return a.distance != b.distance ? a.distance < b.distance : a.triangle < b.triangle;
+  });
+  // One contact per touching feature. A candidate is dropped when an accepted contact already
+  // accounts for it: (1) its edge or vertex belongs to the accepted contact's triangle; (2) its
+  // point does not rise above the accepted contact's tangent plane (flat or convex mesh: the
+  // same surface seen from a neighbour triangle); (3) its normal is within ~11 degrees of the
+  // accepted one (a finely meshed concave surface). A real concave corner (two faces at an
+  // angle, both touched) passes all three and gives two contacts.
+  const double tol = 1e-9 * r;
+  for (const auto& h : hits) {
+    bool keep = true;
+    for (const auto& a : out) {
+      const auto& at = triangles_[a.triangle];
+      auto in_tri = [&](int v) { return v == at[0] || v == at[1] || v == at[2]; };
+      if (h.feature != Feature::face && in_tri(h.va) && in_tri(h.vb)) { keep = false; break; }
+      if ((h.point - a.point).dot(a.normal) <= tol) { keep = false; break; }
+      if (h.normal.dot(a.normal) > 0.98) { keep = false; break; }
+    }
+    if (keep) out.push_back(h);
+  }
+}
+
+std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, int ny) {
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> t;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) v.emplace_back(-sx / 2 + sx * i / nx, -sy / 2 + sy * j / ny, 0);
+  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      t.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "rectangle");
+}
+
+}  // namespace sim

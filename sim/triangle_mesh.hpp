@@ -1,0 +1,64 @@
+#pragma once
+// A rigid triangle mesh in its local frame, with an FCL bounding-volume hierarchy for
+// sphere queries. FCL only finds the candidate triangles; the contact itself (closest point,
+// feature, normal) is computed exactly here, so that a face, an edge or a vertex shared by
+// several triangles yields one contact (see docs/contact.md).
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/types.hpp"
+
+namespace sim {
+
+enum class Feature : std::uint8_t { face, edge, vertex };
+
+struct TriangleHit {
+  int triangle;
+  Vec3 point;        // closest point on the triangle, world frame
+  Vec3 normal;       // unit, from the point to the sphere centre
+  double distance;   // from the point to the sphere centre, m
+  Feature feature;
+  int va, vb;        // vertex ids of the feature (edge: both; vertex: va; face: -1)
+};
+
+struct FclMeshData;  // hides FCL from every other translation unit
+
+class TriangleMesh {
+ public:
+  TriangleMesh(std::vector<Vec3> vertices, std::vector<std::array<int, 3>> triangles,
+               std::string source);
+  ~TriangleMesh();
+  const std::vector<Vec3>& vertices() const { return vertices_; }
+  const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
+  const std::string& source() const { return source_; }
+  double bounding_radius() const { return bounding_radius_; }  // about the local origin, m
+
+  // Contacts of a sphere (centre c, radius r, world frame) with the mesh at pose (R, t):
+  // one per distinct touching feature, deepest first.
+  void sphere_contacts(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
+                       std::vector<TriangleHit>& out) const;
+  // True if the sphere lies within `margin` of the mesh surface.
+  bool near(const Mat3& rot, const Vec3& trans, const Vec3& c, double r, double margin) const;
+
+ private:
+  void candidates(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
+                  std::vector<int>& tris) const;
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::string source_;
+  double bounding_radius_ = 0;
+  std::unique_ptr<FclMeshData> fcl_;
+};
+
+// Closest point on triangle (a, b, c) to p, with the feature it lies on
+// (Ericson, Real-Time Collision Detection, 5.1.5). Returns the feature; `q` gets the point,
+// `e0`, `e1` the local corner indices (0..2) of that feature.
+Feature closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                                  Vec3& q, int& e0, int& e1);
+
+// Builders for tests and fixtures: a flat rectangle z = 0 split into 2 n m triangles.
+std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, int ny);
+
+}  // namespace sim

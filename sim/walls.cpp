@@ -1,0 +1,82 @@
+#include "sim/walls.hpp"
+
+#include <cmath>
+
+namespace sim {
+
+double PrescribedMotion::factor(double t) const {
+  const double s = t - start_time;
+  if (s <= 0) return 0.0;
+  if (ramp_time <= 0 || s >= ramp_time) return 1.0;
+  return 0.5 * (1 - std::cos(kPi * s / ramp_time));
+}
+
+double Wall::moved_since_build() const {
+  const double rot = 2.0 * std::abs(std::asin(std::min(
+                         1.0, (orientation * orientation_at_build.inverse()).vec().norm())));
+  const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
+                       : kind == WallKind::cylinder ? radius + half_length
+                                                    : 0.0;
+  return (origin - origin_at_build).norm() + rot * reach;
+}
+
+// Analytic cylinder (rod or tube) of finite length; the end caps are not contact surfaces.
+static int cylinder_hit(const Wall& w, const Vec3& c, double r, double extra_length,
+                        WallHit* out) {
+  const Vec3 a = w.orientation * w.axis_local;
+  const Vec3 rel = c - w.origin;
+  const double s = rel.dot(a);
+  if (std::abs(s) > w.half_length + extra_length) return 0;
+  const Vec3 radial = rel - s * a;
+  const double rho = radial.norm();
+  if (rho == 0.0) return 0;
+  const Vec3 u = radial / rho;
+  const double gap = w.inside ? w.radius - rho : rho - w.radius;  // centre to surface
+  const double overlap = r - gap;
+  if (overlap <= 0 || gap <= -r) return 0;
+  out[0] = {w.origin + s * a + w.radius * u, w.inside ? Vec3(-u) : u, overlap};
+  return 1;
+}
+
+int wall_hits(const Wall& w, const Vec3& c, double r, WallHit* out) {
+  switch (w.kind) {
+    case WallKind::plane: {
+      const Vec3 n = w.orientation * w.normal_local;
+      const double dist = (c - w.origin).dot(n);
+      if (dist >= r || dist <= -r) return 0;
+      out[0] = {c - dist * n, n, r - dist};
+      return 1;
+    }
+    case WallKind::cylinder:
+      return cylinder_hit(w, c, r, 0.0, out);
+    case WallKind::mesh: {
+      thread_local std::vector<TriangleHit> hits;
+      w.mesh->sphere_contacts(w.orientation.toRotationMatrix(), w.origin, c, r, hits);
+      int n = 0;
+      for (const auto& h : hits) {
+        if (n == 4) break;
+        out[n++] = {h.point, h.normal, r - h.distance};
+      }
+      return n;
+    }
+  }
+  return 0;
+}
+
+bool wall_near(const Wall& w, const Vec3& c, double r, double margin) {
+  switch (w.kind) {
+    case WallKind::plane: {
+      const double dist = (c - w.origin).dot(w.orientation * w.normal_local);
+      return dist < r + margin && dist > -r;
+    }
+    case WallKind::cylinder: {
+      WallHit h[1];
+      return cylinder_hit(w, c, r + margin, margin, h) > 0;
+    }
+    case WallKind::mesh:
+      return w.mesh->near(w.orientation.toRotationMatrix(), w.origin, c, r, margin);
+  }
+  return false;
+}
+
+}  // namespace sim

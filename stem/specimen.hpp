@@ -1,0 +1,46 @@
+#pragma once
+// A bonded-particle specimen: the packing turned into particles, materials and bonds of a
+// sim::Simulation (docs/stem.md).
+#include <string>
+
+#include "sim/simulation.hpp"
+#include "stem/packing.hpp"
+
+namespace stem {
+
+// The two readings of the study's "bonded disk scale" (physics.md, "two cautions").
+enum class DiskReading { absolute_radius, scale_of_smaller_radius };
+
+struct BondSpec {
+  double kn = 0, ks = 0;            // N/m^3
+  double sigma_max = 0, tau_max = 0;  // Pa
+  DiskReading reading = DiskReading::absolute_radius;
+  double disk = 0;                  // m (absolute) or - (scale)
+  double contact_radius_factor = 1.6;  // bond if distance < factor (r_i + r_j)
+  double disk_radius(double ri, double rj) const {
+    return reading == DiskReading::absolute_radius ? disk : disk * std::min(ri, rj);
+  }
+};
+
+struct MaterialSpec {
+  sim::Material stem{"cks", 1014.0, 6.46e9, 0.4};
+  sim::Material steel{"steel", 7850.0, 2.054e11, 0.3};
+  sim::PairCoefficients stem_stem{0.40, 0.23, 0.34};
+  sim::PairCoefficients stem_steel{0.46, 0.31, 0.25};
+  // "bulk": sphere density scaled so the spheres carry the stem's real mass;
+  // "particle": spheres have the bulk density (the packing then weighs less than the stem).
+  bool mass_from_bulk = true;
+};
+
+struct SpecimenInfo {
+  int particles = 0, bonds = 0, layers = 0, per_layer = 0;
+  double particle_density = 0;  // kg/m^3 actually given to the spheres
+  double stem_mass = 0;         // kg
+  double z_min = 0, z_max = 0;  // m, lowest / highest sphere surface
+};
+
+// Adds the stem (material 0 = stem, 1 = steel) to an empty simulation.
+SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
+                                     const MaterialSpec& mat, const BondSpec& bond);
+
+}  // namespace stem
