@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/neighbor_grid.hpp"
+#include "sim/parallel.hpp"
 
 namespace sim {
 
@@ -20,6 +21,15 @@ int BondModel::add(int a, int b, const BondParams& p) {
   area.push_back(kPi * r2);             // A = pi R_B^2
   inertia.push_back(kPi * r2 * r2 / 4);  // I = pi R_B^4 / 4 (bending)
   polar.push_back(kPi * r2 * r2 / 2);    // J = pi R_B^4 / 2 (twist)
+  knA.push_back(p.kn * area.back());
+  ksA.push_back(p.ks * area.back());
+  knI.push_back(p.kn * inertia.back());
+  ksJ.push_back(p.ks * polar.back());
+  inv_area.push_back(1.0 / area.back());
+  rb_over_I.push_back(p.radius / inertia.back());
+  rb_over_J.push_back(p.radius / polar.back());
+  inv_sigma_max.push_back(1.0 / p.sigma_max);
+  inv_tau_max.push_back(1.0 / p.tau_max);
   return size() - 1;
 }
 
@@ -81,74 +91,106 @@ int BondState::count_intact() const {
   return c;
 }
 
-// Turns a vector stored in the old bond frame with the bond: the rotation that carries the
-// old normal onto the new one, then the mean spin of the two spheres about the normal
-// (Potyondy & Cundall 2004, sec. 2.3; the same small-rotation update as LIGGGHTS).
-static inline void turn_with_bond(Vec3& h, const Vec3& n_old, const Vec3& n_new,
-                                  const Vec3& spin_dt) {
-  if (h.squaredNorm() == 0.0) return;
-  const double len = h.norm();
-  const Vec3 theta = n_old.cross(n_new) + spin_dt.dot(n_new) * n_new;
-  h += theta.cross(h);
-  h -= h.dot(n_new) * n_new;  // stay tangential
-  const double len2 = h.norm();
-  if (len2 > 0) h *= len / len2;  // a rotation keeps the length
+// Turns a vector stored in the old bond frame with the bond, by the small rotation theta (the
+// one that carries the old normal onto the new one, plus the mean spin of the two spheres
+// about the normal; Potyondy & Cundall 2004, sec. 2.3). Second order in theta, so the length
+// is kept to O(theta^3) per step without a renormalisation; then projected onto the new plane.
+static inline void turn_with_bond(Vec3& h, const Vec3& theta, const Vec3& n_new) {
+  const Vec3 th = theta.cross(h);
+  h += th + 0.5 * theta.cross(th);
+  h -= h.dot(n_new) * n_new;
 }
 
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
                   std::vector<BondBreakEvent>& events) {
   const int nb = m.size();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < nb; ++k) {
-    if (!b.intact[k]) continue;
-    const int i = m.i[k], j = m.j[k];
-    const Vec3 d = s.x[j] - s.x[i];
+  // Raw, non-aliasing views: with vectors the compiler must reload every data pointer after
+  // each store, which doubled the cost of this loop.
+  const int* __restrict bi = m.i.data();
+  const int* __restrict bj = m.j.data();
+  const double* __restrict knA = m.knA.data();
+  const double* __restrict ksA = m.ksA.data();
+  const double* __restrict knI = m.knI.data();
+  const double* __restrict ksJ = m.ksJ.data();
+  const double* __restrict inv_area = m.inv_area.data();
+  const double* __restrict rb_I = m.rb_over_I.data();
+  const double* __restrict rb_J = m.rb_over_J.data();
+  const double* __restrict inv_smax = m.inv_sigma_max.data();
+  const double* __restrict inv_tmax = m.inv_tau_max.data();
+  const Vec3* __restrict x = s.x.data();
+  const Vec3* __restrict v = s.v.data();
+  const Vec3* __restrict w = s.w.data();
+  double* __restrict fn = b.fn.data();
+  double* __restrict mn = b.mn.data();
+  Vec3* __restrict ft = b.ft.data();
+  Vec3* __restrict mt = b.mt.data();
+  Vec3* __restrict nv = b.n.data();
+  Vec3* __restrict force_j = b.force_j.data();
+  Vec3* __restrict torque_i = b.torque_i.data();
+  Vec3* __restrict torque_j = b.torque_j.data();
+  float* __restrict sig = b.sigma.data();
+  float* __restrict ta = b.tau.data();
+  std::uint8_t* __restrict intact = b.intact.data();
+  parallel_for(nb, [&](long k) {
+    if (!intact[k]) return;
+    const int i = bi[k], j = bj[k];
+    const Vec3 d = x[j] - x[i];
     const double len = d.norm();
-    const Vec3 n = d / len;
+    const Vec3 n = d * (1.0 / len);
+    const Vec3 n_old = nv[k];
+    // The velocities are mid-step ones, so the kinematics are split along the mid-step normal
+    // (second-order accurate: a rigidly turning pair then shows no relative motion). Its
+    // length is cos(phi/2) for a turn phi per step (~1e-5 rad): 1 to within 1e-11.
+    const Vec3 nm = 0.5 * (n_old + n);
     const double half = 0.5 * len;  // the bond's contact point is the midpoint
     // Relative velocity of j with respect to i at the midpoint, and relative spin.
-    const Vec3 vrel = s.v[j] - s.v[i] - (half * (s.w[i] + s.w[j])).cross(n);
-    const double vn = vrel.dot(n);
-    const Vec3 vt = vrel - vn * n;
-    const Vec3 wrel = s.w[j] - s.w[i];
-    const double wn = wrel.dot(n);
-    const Vec3 wt = wrel - wn * n;
-    const Vec3 spin_dt = 0.5 * (s.w[i] + s.w[j]) * dt;
-    turn_with_bond(b.ft[k], b.n[k], n, spin_dt);
-    turn_with_bond(b.mt[k], b.n[k], n, spin_dt);
-    b.n[k] = n;
-    const double A = m.area[k], I = m.inertia[k], J = m.polar[k];
+    const Vec3 wsum = w[i] + w[j];
+    const Vec3 vrel = v[j] - v[i] - (half * wsum).cross(nm);
+    const double vn = vrel.dot(nm);
+    const Vec3 vt = vrel - vn * nm;
+    const Vec3 wrel = w[j] - w[i];
+    const double wn = wrel.dot(nm);
+    const Vec3 wt = wrel - wn * nm;
+    const Vec3 theta = n_old.cross(n) + (0.5 * dt * wsum.dot(n)) * n;
+    Vec3 f_t = ft[k], m_t = mt[k];
+    turn_with_bond(f_t, theta, n);
+    turn_with_bond(m_t, theta, n);
+    nv[k] = n;
     // dF_n = -k_n A v_n dt ; dF_t = -k_s A v_t dt ; dM_n = -k_s J w_n dt ; dM_t = -k_n I w_t dt
-    b.fn[k] -= m.kn[k] * A * vn * dt;
-    b.ft[k] -= m.ks[k] * A * dt * vt;
-    b.mn[k] -= m.ks[k] * J * wn * dt;
-    b.mt[k] -= m.kn[k] * I * dt * wt;
+    // (tangential increments projected onto the new plane, where the stored vectors live)
+    const double f_n = fn[k] - knA[k] * dt * vn;
+    f_t -= ksA[k] * dt * (vt - vt.dot(n) * n);
+    const double m_n = mn[k] - ksJ[k] * dt * wn;
+    m_t -= knI[k] * dt * (wt - wt.dot(n) * n);
+    fn[k] = f_n;
+    ft[k] = f_t;
+    mn[k] = m_n;
+    mt[k] = m_t;
     // sigma = -F_n/A + |M_t| R_B / I ; tau = |F_t|/A + |M_n| R_B / J  (tension positive)
-    const double rb = m.radius[k];
-    const double sigma = -b.fn[k] / A + b.mt[k].norm() * rb / I;
-    const double tau = b.ft[k].norm() / A + std::abs(b.mn[k]) * rb / J;
-    b.sigma[k] = static_cast<float>(sigma);
-    b.tau[k] = static_cast<float>(tau);
-    const double rs = sigma / m.sigma_max[k], rt = tau / m.tau_max[k];
+    const double sigma = -f_n * inv_area[k] + m_t.norm() * rb_I[k];
+    const double tau = f_t.norm() * inv_area[k] + std::abs(m_n) * rb_J[k];
+    sig[k] = static_cast<float>(sigma);
+    ta[k] = static_cast<float>(tau);
+    const double rs = sigma * inv_smax[k], rt = tau * inv_tmax[k];
     if (rs > 1.0 || rt > 1.0) {
-      b.intact[k] = 0;
-      b.force_j[k].setZero();
-      b.torque_i[k].setZero();
-      b.torque_j[k].setZero();
-      BondBreakEvent e{step, time, k, pm.id[i], pm.id[j], 0.5 * (s.x[i] + s.x[j]),
+      intact[k] = 0;
+      force_j[k].setZero();
+      torque_i[k].setZero();
+      torque_j[k].setZero();
+      BondBreakEvent e{step, time, static_cast<std::int32_t>(k), pm.id[i], pm.id[j], 0.5 * (x[i] + x[j]),
                        rs >= rt ? BreakMode::tension : BreakMode::shear, sigma, tau};
 #pragma omp critical(bond_events)
       events.push_back(e);
-      continue;
+      return;
     }
-    const Vec3 F = b.fn[k] * n + b.ft[k];       // on j; -F on i
-    const Vec3 M = b.mn[k] * n + b.mt[k];       // on j; -M on i
+    const Vec3 F = f_n * n + f_t;  // on j; -F on i
+    const Vec3 M = m_n * n + m_t;  // on j; -M on i
     const Vec3 arm = half * n.cross(F);
-    b.force_j[k] = F;
-    b.torque_j[k] = M - arm;   // (-half n) x F
-    b.torque_i[k] = -M - arm;  // (half n) x (-F)
-  }
+    force_j[k] = F;
+    torque_j[k] = M - arm;   // (-half n) x F
+    torque_i[k] = -M - arm;  // (half n) x (-F)
+  });
   // Events from threads arrive in any order: sort so output is identical for any thread count.
   if (!events.empty())
     std::sort(events.begin(), events.end(), [](const BondBreakEvent& a, const BondBreakEvent& c) {
@@ -159,12 +201,12 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
 void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s) {
   const int np = static_cast<int>(s.x.size());
   if (m.csr_start.empty()) return;
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < np; ++p) {
+  parallel_for(np, [&](long p_) {
+    const int p = static_cast<int>(p_);
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int q = m.csr_start[p]; q < m.csr_start[p + 1]; ++q) {
       const int k = m.csr_bond[q];
-      if (!b.intact[k]) continue;
+      if (!b.intact[k]) return;
       if (m.j[k] == p) {
         f += b.force_j[k];
         t += b.torque_j[k];
@@ -175,7 +217,7 @@ void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s
     }
     s.f[p] += f;
     s.t[p] += t;
-  }
+  });
 }
 
 double bond_energy(const BondModel& m, const BondState& b) {

@@ -23,6 +23,8 @@ struct BondModel {
   std::vector<int> i, j;                 // particle indices, i < j
   std::vector<double> kn, ks, sigma_max, tau_max, radius;
   std::vector<double> area, inertia, polar;  // A, I, J
+  // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau)
+  std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
   int size() const { return static_cast<int>(i.size()); }
   int add(int a, int b, const BondParams& p);
   // Per particle, the bonds it belongs to (CSR), for a race-free, deterministic force gather.

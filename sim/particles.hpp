@@ -22,6 +22,8 @@ struct ParticleModel {
   int size() const { return static_cast<int>(radius.size()); }
   // Adds a solid sphere of the given density; returns its index.
   int add(std::int64_t pid, double r, double density, int mat, std::uint8_t tg);
+  // Holds a particle in place (a clamp): it keeps its mass for contact laws but never moves.
+  void fix(int i) { inv_mass[i] = 0; inv_inertia[i] = 0; }
 };
 
 struct ParticleState {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/hertz_mindlin.hpp"
+#include "sim/parallel.hpp"
 
 namespace sim {
 
@@ -100,10 +101,7 @@ void Simulation::move_walls() {
 }
 
 void Simulation::maybe_rebuild() {
-  double d2max = 0;
-  const int n = model.size();
-#pragma omp parallel for reduction(max : d2max) schedule(static)
-  for (int p = 0; p < n; ++p) d2max = std::max(d2max, (state.x[p] - x_at_build_[p]).squaredNorm());
+  const double d2max = parallel_max(model.size(), [&](long p) { return (state.x[p] - x_at_build_[p]).squaredNorm(); });
   const double dmax = std::sqrt(d2max);
   double wmax = 0;
   for (const auto& w : walls) wmax = std::max(wmax, w.moved_since_build());
@@ -153,8 +151,7 @@ void Simulation::rebuild() {
     std::vector<WallContactSlot> old;
     old.swap(w.slots);
     std::vector<char> near(n, 0);
-#pragma omp parallel for schedule(dynamic, 64)
-    for (int p = 0; p < n; ++p) near[p] = wall_near(w, state.x[p], model.radius[p], skin_);
+    parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], skin_); });
     size_t b = 0;
     for (int p = 0; p < n; ++p) {
       if (!near[p]) continue;
@@ -172,17 +169,17 @@ void Simulation::rebuild() {
 
 void Simulation::zero_forces() {
   const int n = model.size();
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < n; ++p) {
+  parallel_for(n, [&](long p) {
     state.f[p] = model.mass[p] * settings.gravity;
     state.t[p].setZero();
-  }
+  });
+  if (!external_force.empty())
+    for (int p = 0; p < n; ++p) state.f[p] += external_force[p];
 }
 
 void Simulation::pair_contacts() {
   const long np = static_cast<long>(pairs_.size());
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < np; ++k) {
+  parallel_for(np, [&](long k) {
     const int i = pairs_[k].first, j = pairs_[k].second;
     const Vec3 d = state.x[j] - state.x[i];
     const double ri = model.radius[i], rj = model.radius[j];
@@ -195,7 +192,7 @@ void Simulation::pair_contacts() {
         pair_torque_i_[k].setZero();
         pair_torque_j_[k].setZero();
       }
-      continue;
+      return;
     }
     const double dist = std::sqrt(dist2);
     const double delta = ri + rj - dist;
@@ -212,20 +209,19 @@ void Simulation::pair_contacts() {
                         rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
     pair_torque_i_[k] = (ai * n).cross(-out.force) +
                         rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
-  }
+  });
   const int n = model.size();
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < n; ++p) {
+  parallel_for(n, [&](long p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
       const int k = pair_csr_[q];
-      if (!pair_touch_[k]) continue;
+      if (!pair_touch_[k]) return;
       if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
       else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
     }
     state.f[p] += f;
     state.t[p] += t;
-  }
+  });
 }
 
 void Simulation::wall_contacts() {
@@ -233,8 +229,7 @@ void Simulation::wall_contacts() {
     Wall& w = walls[wi];
     const long ns = static_cast<long>(w.slots.size());
     auto& out = slot_out_[wi];
-#pragma omp parallel for schedule(dynamic, 16) if (w.kind == WallKind::mesh)
-    for (long s = 0; s < ns; ++s) {
+    parallel_for_dynamic(ns, w.kind == WallKind::mesh ? 16 : ns, [&](long s) {
       WallContactSlot& slot = w.slots[s];
       const int p = slot.particle;
       WallHit hits[4];
@@ -263,7 +258,7 @@ void Simulation::wall_contacts() {
       slot.n_hist = nh;
       for (int h = 0; h < nh; ++h) { slot.normal[h] = new_normal[h]; slot.hist[h] = new_hist[h]; }
       out[s] = o;
-    }
+    });
     Vec3 wf = Vec3::Zero(), wt = Vec3::Zero();
     for (long s = 0; s < ns; ++s) {
       const int p = w.slots[s].particle;
@@ -281,8 +276,7 @@ void Simulation::apply_damping_and_kick() {
   const int n = model.size();
   const double a = settings.local_damping;
   const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < n; ++p) {
+  parallel_for(n, [&](long p) {
     if (a > 0) {
       // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall
       // 2004, eq. 1); it removes kinetic energy without touching the static equilibrium.
@@ -294,7 +288,7 @@ void Simulation::apply_damping_and_kick() {
     }
     state.v[p] += h * model.inv_mass[p] * state.f[p];
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
-  }
+  });
 }
 
 void Simulation::check_blow_up() {
@@ -322,12 +316,11 @@ void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
   // Stage 1: first half kick and drift (velocity Verlet).
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < n; ++p) {
+  parallel_for(n, [&](long p) {
     state.v[p] += h * model.inv_mass[p] * state.f[p];
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
     state.x[p] += dt * state.v[p];
-  }
+  });
   // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
   move_walls();
   maybe_rebuild();

@@ -44,6 +44,7 @@ class Simulation {
   std::int64_t step_count = 0;
   double time = 0;
   double dt = 0;
+  std::vector<Vec3> external_force;  // N per particle, constant loads (empty = none)
   std::vector<BondBreakEvent> new_breaks;  // breaks of the last step, in bond order
   std::int64_t total_breaks = 0;
 

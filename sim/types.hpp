@@ -17,4 +17,6 @@ struct UserError : std::runtime_error {
 };
 
 constexpr double kPi = 3.14159265358979323846;
+// Loops shorter than this run on one thread: waking a team costs more than it saves.
+constexpr int kParallelMin = 512;
 }  // namespace sim

@@ -149,7 +149,7 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
   res.modulus = apparent_modulus(res.curve.slope, T.span, setup.geometry.diameter);
   // Action = reaction in the linear phase: indenter force = support reactions - weight
   // (the stem's inertia is small there when loading is quasi-static).
-  for (size_t k = 0; k < res.force.size(); ++k)
+  for (int k = 0; k < res.curve.peak_index; ++k)
     if (res.force[k] > res.curve.fit_lo && res.force[k] < res.curve.fit_hi)
       res.max_action_reaction_error = std::max(
           res.max_action_reaction_error, std::abs(res.force[k] - (res.support_force[k] - weight)) / res.force[k]);

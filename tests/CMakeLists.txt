@@ -1,4 +1,27 @@
 add_executable(stemcut_tests
-  test_main.cpp)
+  test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
-catch_discover_tests(stemcut_tests)
+# Tests read scenarios/ relative to the repository root.
+catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The command line end to end: a reduced run, its files read back by independent readers.
+set(TINY_OUT ${PROJECT_BINARY_DIR}/test_out/tiny_bending)
+add_test(NAME cli.run_tiny_bending
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/tiny_bending.toml --out ${TINY_OUT}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_tiny_bending PROPERTIES FIXTURES_SETUP tiny_run
+  PASS_REGULAR_EXPRESSION "peak force.*fractured: yes")
+add_test(NAME output.h5py_reads_layout COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${TINY_OUT})
+set_tests_properties(output.h5py_reads_layout PROPERTIES FIXTURES_REQUIRED tiny_run)
+add_test(NAME output.h5dump_reads_layout COMMAND h5dump -H ${TINY_OUT}/run.h5)
+set_tests_properties(output.h5dump_reads_layout PROPERTIES FIXTURES_REQUIRED tiny_run
+  PASS_REGULAR_EXPRESSION "DATASET \"bond_breaks\".*DATASET \"curve\"")
+add_test(NAME cli.bad_unit_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_unit.toml: key 'test.speed' = 'fast': 'fast' does not start with a number"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_unit.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.missing_scenario_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "no_such.toml: cannot open"
+          ${PROJECT_BINARY_DIR}/stemcut run no_such.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

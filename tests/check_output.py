@@ -1,0 +1,39 @@
+#!/usr/bin/env python3
+"""Independent reader of a stemcut run file (h5py), checking the documented layout
+(docs/output.md). Usage: check_output.py RUN_DIR"""
+import sys, os
+import h5py
+import numpy as np
+
+d = sys.argv[1]
+f = h5py.File(os.path.join(d, "run.h5"), "r")
+def attr(obj, k):
+    v = obj.attrs[k]
+    return v.decode() if isinstance(v, bytes) else str(v)
+assert attr(f, "status") == "complete", attr(f, "status")
+curve = f["curve"][:]
+cols = attr(f["curve"], "columns").split(",")
+assert cols[:3] == ["time", "displacement", "force"], cols
+assert curve.shape[1] == len(cols) and curve.shape[0] > 10
+assert np.all(np.diff(curve[:, 0]) > 0), "time must increase"
+b = f["bond_breaks"][:]
+for k in ("step", "time", "bond", "id_i", "id_j", "x", "y", "z", "mode", "sigma", "tau"):
+    assert k in b.dtype.names, k
+n0 = f["bonds/particle_ids"].shape[0]
+intact_end = int(curve[-1, cols.index("intact_bonds")])
+snaps = sorted(f["snapshots"].keys())
+last = f["snapshots"][snaps[-1]]
+assert last["intact_bonds"].shape[0] == n0 - len(b), (last["intact_bonds"].shape, n0, len(b))
+assert intact_end == n0 - len(b), (intact_end, n0, len(b))
+# each break once, positions inside the stem's bounding box
+assert len(set(b["bond"])) == len(b), "a bond broke twice"
+x0 = f["particles/initial_position"][:]
+lo, hi = x0.min(axis=0) - 1e-3, x0.max(axis=0) + 1e-3
+assert np.all((b["x"] >= lo[0]) & (b["x"] <= hi[0])), "break outside the stem"
+assert set(np.unique(b["mode"])) <= {1, 2}
+assert f["particles/radius"].attrs["unit"] in (b"m", "m")
+xdmf = open(os.path.join(d, "run.xdmf")).read()
+assert "Polyvertex" in xdmf and "Polyline" in xdmf and "run.h5:/snapshots/" in xdmf
+csv = open(os.path.join(d, "curve.csv")).read().splitlines()
+assert csv[0].startswith("# stemcut") and "complete" in csv[0] and len(csv) == curve.shape[0] + 2
+print(f"layout ok: {curve.shape[0]} curve rows, {len(b)} breaks, {n0} bonds, {len(snaps)} snapshots")

@@ -1,0 +1,134 @@
+// The parallel bond law against its closed forms: break stresses, and the stored tangential
+// vectors turning with the bond.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "helpers.hpp"
+
+namespace {
+using sim::Vec3;
+
+struct Pair {
+  sim::ParticleModel pm;
+  sim::ParticleState ps;
+  sim::BondModel bm;
+  sim::BondState bs;
+  std::vector<sim::BondBreakEvent> ev;
+  double dt = 1e-7;
+  Pair(const sim::BondParams& p) {
+    pm.add(0, 0.5e-3, 1000, 0, 0);
+    pm.add(1, 0.5e-3, 1000, 0, 0);
+    ps.resize(2);
+    ps.x[0] = {0, 0, 0};
+    ps.x[1] = {1.02e-3, 0, 0};
+    bm.add(0, 1, p);
+    bm.build_csr(2);
+    bs.init(bm, ps);
+  }
+  // Advance the kinematics by hand (velocities are imposed) and update the bond.
+  bool step(long k) {
+    for (int i = 0; i < 2; ++i) ps.x[i] += ps.v[i] * dt;
+    ev.clear();
+    sim::update_bonds(bm, bs, ps, dt, k, k * dt, pm, ev);
+    return !ev.empty();
+  }
+};
+
+sim::BondParams params() { return {1e13, 4e12, 2e8, 1.5e8, 0.5e-3}; }
+
+// Runs until the bond breaks; returns the last stresses before the break and the event.
+sim::BondBreakEvent run_to_break(Pair& b, double& last_sigma, double& last_tau) {
+  for (long k = 1; k < 10000000; ++k) {
+    const double s = b.bs.sigma[0], t = b.bs.tau[0];
+    if (b.step(k)) {
+      last_sigma = s;
+      last_tau = t;
+      return b.ev[0];
+    }
+  }
+  FAIL("bond never broke");
+  return {};
+}
+}  // namespace
+
+TEST_CASE("Bond: an axial pull breaks when F/A reaches sigma_max", "[bond]") {
+  Pair b(params());
+  b.ps.v[1] = {1e-3, 0, 0};
+  double s, t;
+  const auto e = run_to_break(b, s, t);
+  const double A = b.bm.area[0];
+  const double force_at_break = -b.bs.fn[0];  // the last force, tension positive
+  CHECK(e.mode == sim::BreakMode::tension);
+  CHECK(force_at_break / A == Approx(2e8).epsilon(0.005));
+  CHECK(e.sigma == Approx(2e8).epsilon(0.005));
+  CHECK(b.bs.intact[0] == 0);
+  // F = k_n A dx: the stretch at break is sigma_max / k_n
+  CHECK((b.ps.x[1] - b.ps.x[0]).norm() - 1.02e-3 == Approx(2e8 / 1e13).epsilon(0.005));
+  // a broken bond stays broken, whatever happens next
+  b.ps.v[1] = {-1e-3, 0, 0};
+  for (int k = 0; k < 100; ++k) b.step(k);
+  CHECK(b.bs.intact[0] == 0);
+  CHECK(b.bs.force_j[0].norm() == 0.0);
+}
+
+TEST_CASE("Bond: a pure bending moment breaks at |M| R_B / I = sigma_max", "[bond]") {
+  Pair b(params());
+  b.ps.w[1] = {0, 0, 1.0};  // relative rotation about z: bending of a bond along x
+  b.ps.w[0] = {0, 0, -1.0};
+  double s, t;
+  const auto e = run_to_break(b, s, t);
+  CHECK(e.mode == sim::BreakMode::tension);
+  const double I = b.bm.inertia[0], R = b.bm.radius[0];
+  CHECK(I == Approx(sim::kPi * std::pow(R, 4) / 4));
+  CHECK(e.sigma == Approx(2e8).epsilon(0.005));
+  CHECK(s == Approx(2e8).epsilon(0.005));
+}
+
+TEST_CASE("Bond: twist breaks at |M_n| R_B / J = tau_max, shear at |F_t| / A = tau_max", "[bond]") {
+  {
+    Pair b(params());
+    b.ps.w[1] = {2.0, 0, 0};  // twist about the bond axis
+    double s, t;
+    const auto e = run_to_break(b, s, t);
+    CHECK(e.mode == sim::BreakMode::shear);
+    CHECK(b.bm.polar[0] == Approx(sim::kPi * std::pow(b.bm.radius[0], 4) / 2));
+    CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
+    CHECK(std::abs(b.bs.mn[0]) * b.bm.radius[0] / b.bm.polar[0] == Approx(1.5e8).epsilon(0.005));
+  }
+  {
+    Pair b(params());
+    b.ps.v[1] = {0, 1e-3, 0};  // sideways, no spin: shear at the midpoint, no bending moment
+    double s, t;
+    const auto e = run_to_break(b, s, t);
+    CHECK(e.mode == sim::BreakMode::shear);
+    CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
+    CHECK(t == Approx(1.5e8).epsilon(0.005));
+  }
+}
+
+TEST_CASE("Bond: a rigidly rotating pair carries its tangential force round, without work", "[bond][rotation]") {
+  Pair b(params());
+  // preload a shear force, then spin the pair rigidly about z through its midpoint
+  b.bs.ft[0] = {0, 1.0, 0};
+  const double w = 200.0;  // rad/s
+  const Vec3 c = 0.5 * (b.ps.x[0] + b.ps.x[1]);
+  for (long k = 1; k <= 20000; ++k) {
+    // exact rigid rotation of the positions (the test is of the bond, not of an integrator),
+    // with the mid-step velocities the integrator hands the bond law
+    const Eigen::AngleAxisd rot(w * b.dt, Vec3::UnitZ()), half(0.5 * w * b.dt, Vec3::UnitZ());
+    for (int i = 0; i < 2; ++i) {
+      b.ps.w[i] = {0, 0, w};
+      b.ps.v[i] = Vec3(0, 0, w).cross(half * (b.ps.x[i] - c));
+    }
+    for (int i = 0; i < 2; ++i) b.ps.x[i] = c + rot * (b.ps.x[i] - c);
+    b.ev.clear();
+    sim::update_bonds(b.bm, b.bs, b.ps, b.dt, k, k * b.dt, b.pm, b.ev);
+  }
+  const Vec3 n = (b.ps.x[1] - b.ps.x[0]).normalized();
+  // still tangential, same size, and turned by the same angle as the bond (0.4 rad)
+  CHECK(std::abs(b.bs.ft[0].dot(n)) < 1e-6);
+  CHECK(b.bs.ft[0].norm() == Approx(1.0).epsilon(1e-3));
+  const Vec3 expected = Eigen::AngleAxisd(w * 20000 * b.dt, Vec3::UnitZ()) * Vec3(0, 1, 0);
+  CHECK((b.bs.ft[0] - expected).norm() < 2e-3);
+  CHECK(std::abs(b.bs.fn[0]) < 1e-9);  // no spurious stretch
+}
