@@ -59,6 +59,7 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
     b.disk = r.number("bond.disk_scale", std::nullopt, Range::positive());
   }
   b.contact_radius_factor = r.number("bond.contact_radius_factor", 1.6, {1, 3, false, false});
+  b.damping_ratio = r.number("bond.damping_ratio", 0.0, {0, 1, false, false});
 }
 
 stem::BendingSetup read_bending_setup(ScenarioReader& r) {

@@ -33,6 +33,21 @@ int BondModel::add(int a, int b, const BondParams& p) {
   return size() - 1;
 }
 
+void BondModel::set_damping(double zeta, const ParticleModel& pm) {
+  const int nb = size();
+  c_n.assign(nb, 0.0); c_t.assign(nb, 0.0); c_tw.assign(nb, 0.0); c_b.assign(nb, 0.0);
+  if (zeta <= 0) { c_n.clear(); c_t.clear(); c_tw.clear(); c_b.clear(); return; }
+  for (int k = 0; k < nb; ++k) {
+    const double mi = pm.mass[i[k]], mj = pm.mass[j[k]];
+    const double Ii = pm.inertia[i[k]], Ij = pm.inertia[j[k]];
+    const double m_star = mi * mj / (mi + mj), I_star = Ii * Ij / (Ii + Ij);
+    c_n[k] = 2 * zeta * std::sqrt(knA[k] * m_star);
+    c_t[k] = 2 * zeta * std::sqrt(ksA[k] * m_star);
+    c_tw[k] = 2 * zeta * std::sqrt(ksJ[k] * I_star);
+    c_b[k] = 2 * zeta * std::sqrt(knI[k] * I_star);
+  }
+}
+
 void BondModel::build_csr(int n_particles) {
   csr_start.assign(n_particles + 1, 0);
   for (int b = 0; b < size(); ++b) {
@@ -132,6 +147,7 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
   float* __restrict sig = b.sigma.data();
   float* __restrict ta = b.tau.data();
   std::uint8_t* __restrict intact = b.intact.data();
+  const bool damped = !m.c_n.empty();
   parallel_for(nb, [&](long k) {
     if (!intact[k]) return;
     const int i = bi[k], j = bj[k];
@@ -184,8 +200,12 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
       events.push_back(e);
       return;
     }
-    const Vec3 F = f_n * n + f_t;  // on j; -F on i
-    const Vec3 M = m_n * n + m_t;  // on j; -M on i
+    Vec3 F = f_n * n + f_t;  // on j; -F on i
+    Vec3 M = m_n * n + m_t;  // on j; -M on i
+    if (damped) {  // viscous parts: in the force, not in the stored (elastic) state
+      F -= m.c_n[k] * vn * nm + m.c_t[k] * vt;
+      M -= m.c_tw[k] * wn * nm + m.c_b[k] * wt;
+    }
     const Vec3 arm = half * n.cross(F);
     force_j[k] = F;
     torque_j[k] = M - arm;   // (-half n) x F

@@ -27,6 +27,11 @@ struct BondModel {
   std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
   int size() const { return static_cast<int>(i.size()); }
   int add(int a, int b, const BondParams& p);
+  // Viscous bond damping (0 = none): c = 2 zeta sqrt(k m*) on each of the four springs, with
+  // m* and I* the reduced mass and inertia of the pair. Internal forces (action = reaction),
+  // so unlike local damping they never act on the specimen as a whole.
+  std::vector<double> c_n, c_t, c_tw, c_b;
+  void set_damping(double zeta, const ParticleModel& pm);
   // Per particle, the bonds it belongs to (CSR), for a race-free, deterministic force gather.
   std::vector<int> csr_start, csr_bond;
   void build_csr(int n_particles);

@@ -105,7 +105,8 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
     m << "specimen: " << res.specimen.particles << " spheres (" << res.specimen.layers << " layers x "
       << res.specimen.per_layer << "), " << res.specimen.bonds << " bonds; time step " << s.dt
       << " s (" << res.time_step.limited_by << "; Rayleigh " << res.time_step.rayleigh << " s, bond "
-      << std::min(res.time_step.bond_translation, res.time_step.bond_rotation) << " s)";
+      << std::min(res.time_step.bond_translation, res.time_step.bond_rotation) << " s); lattice axial modulus "
+      << "(affine estimate) " << res.specimen.affine_axial_modulus << " Pa";
     log(m.str());
   }
 

@@ -4,6 +4,16 @@
 
 namespace stem {
 
+double affine_axial_modulus(const sim::BondModel& b, const sim::ParticleState& s, double volume) {
+  double sum = 0;
+  for (int k = 0; k < b.size(); ++k) {
+    const sim::Vec3 d = s.x[b.j[k]] - s.x[b.i[k]];
+    const double L2 = d.squaredNorm(), nx2 = d.x() * d.x() / L2;
+    sum += b.area[k] * L2 * (b.kn[k] * nx2 * nx2 + b.ks[k] * nx2 * (1 - nx2));
+  }
+  return sum / volume;
+}
+
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond) {
   const Packing p = pack_cylinder(geo);
@@ -33,8 +43,13 @@ SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo
         return sim::BondParams{bond.kn, bond.ks, bond.sigma_max, bond.tau_max,
                                bond.disk_radius(s.model.radius[a], s.model.radius[b])};
       });
+  s.bond_model.set_damping(bond.damping_ratio, s.model);
   s.bonds.init(s.bond_model, s.state);
   info.particles = s.model.size();
+  double x_lo = 1e300, x_hi = -1e300;
+  for (const auto& x : s.state.x) { x_lo = std::min(x_lo, x.x()); x_hi = std::max(x_hi, x.x()); }
+  const double span_volume = sim::kPi * 0.25 * geo.diameter * geo.diameter * (x_hi - x_lo);
+  info.affine_axial_modulus = x_hi > x_lo ? affine_axial_modulus(s.bond_model, s.state, span_volume) : 0.0;
   info.layers = p.layers;
   info.per_layer = p.per_layer;
   return info;

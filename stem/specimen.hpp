@@ -17,6 +17,7 @@ struct BondSpec {
   DiskReading reading = DiskReading::absolute_radius;
   double disk = 0;                  // m (absolute) or - (scale)
   double contact_radius_factor = 1.6;  // bond if distance < factor (r_i + r_j)
+  double damping_ratio = 0;         // viscous bond damping zeta (sim::BondModel::set_damping)
   double disk_radius(double ri, double rj) const {
     return reading == DiskReading::absolute_radius ? disk : disk * std::min(ri, rj);
   }
@@ -37,7 +38,14 @@ struct SpecimenInfo {
   double particle_density = 0;  // kg/m^3 actually given to the spheres
   double stem_mass = 0;         // kg
   double z_min = 0, z_max = 0;  // m, lowest / highest sphere surface
+  // Axial Young's modulus of the bonded lattice under a uniform (affine) axial strain, Pa:
+  // sum over bonds of A L^2 (k_n n_x^4 + k_s n_x^2 (1 - n_x^2)) / V (docs/parameters.md).
+  // An upper bound: the real lattice relaxes below it (non-affine motion).
+  double affine_axial_modulus = 0;
 };
+
+// The affine estimate above for any bond set (V: the volume the bonds span, m^3).
+double affine_axial_modulus(const sim::BondModel& bonds, const sim::ParticleState& s, double volume);
 
 // Adds the stem (material 0 = stem, 1 = steel) to an empty simulation.
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,

@@ -89,3 +89,21 @@ TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[e
   CHECK(a.first == c.first);
   CHECK(a.second == c.second);
 }
+
+TEST_CASE("Blow-up: a time step far above the stable one stops the run with a clear message", "[energy][stability]") {
+  sim::Simulation s;
+  cluster(s, 5);
+  s.prepare();
+  const double stable = s.dt;
+  sim::Simulation t;
+  cluster(t, 5);
+  t.settings.dt = 20 * stable;
+  t.prepare();
+  std::string message;
+  try {
+    for (int k = 0; k < 20000; ++k) t.step();
+  } catch (const sim::UserError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Catch::Contains("blew up at step") && Catch::Contains("time step"));
+}
