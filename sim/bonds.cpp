@@ -226,7 +226,7 @@ void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int q = m.csr_start[p]; q < m.csr_start[p + 1]; ++q) {
       const int k = m.csr_bond[q];
-      if (!b.intact[k]) return;
+      if (!b.intact[k]) continue;
       if (m.j[k] == p) {
         f += b.force_j[k];
         t += b.torque_j[k];

@@ -215,7 +215,7 @@ void Simulation::pair_contacts() {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
       const int k = pair_csr_[q];
-      if (!pair_touch_[k]) return;
+      if (!pair_touch_[k]) continue;
       if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
       else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
     }
