@@ -61,8 +61,8 @@ void print_bending(const stem::BendingSetup& s, const stem::BendingResult& r, co
   std::printf("  displacement at peak %10.3f mm;  fractured: %s;  bonds %d -> %d (%lld broken)\n",
               r.curve.disp_at_peak * 1e3, r.fractured ? "yes" : "NO (stopped at max_displacement)",
               r.specimen.bonds, r.bonds_intact_end, static_cast<long long>(r.breaks));
-  std::printf("  equilibrium check    indenter vs supports - weight in the linear phase: max %.2f %%\n",
-              100 * r.max_action_reaction_error);
+  std::printf("  equilibrium check    indenter vs supports - weight over the linear window: rms %.2f %% of the force\n",
+              100 * r.equilibrium_error);
   std::printf("  run: %d spheres, %lld steps of %.3g s (%s), %.2f ms simulated, %.1f s wall\n", r.specimen.particles,
               static_cast<long long>(r.steps), r.dt, r.time_step.limited_by, r.sim_time * 1e3, r.wall_seconds);
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView), curve.csv, summary.csv, run.log\n", dir.c_str());

@@ -4,3 +4,4 @@ add_library(stemcut_sim STATIC
   simulation.cpp h5_output.cpp mesh_io.cpp units.cpp)
 target_include_directories(stemcut_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stemcut_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE fcl hdf5::hdf5 assimp::assimp)
+

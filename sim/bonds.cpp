@@ -218,28 +218,6 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
     });
 }
 
-void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s) {
-  const int np = static_cast<int>(s.x.size());
-  if (m.csr_start.empty()) return;
-  parallel_for(np, [&](long p_) {
-    const int p = static_cast<int>(p_);
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int q = m.csr_start[p]; q < m.csr_start[p + 1]; ++q) {
-      const int k = m.csr_bond[q];
-      if (!b.intact[k]) continue;
-      if (m.j[k] == p) {
-        f += b.force_j[k];
-        t += b.torque_j[k];
-      } else {
-        f -= b.force_j[k];
-        t += b.torque_i[k];
-      }
-    }
-    s.f[p] += f;
-    s.t[p] += t;
-  });
-}
-
 double bond_energy(const BondModel& m, const BondState& b) {
   double e = 0;
   for (int k = 0; k < m.size(); ++k) {

@@ -71,11 +71,11 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
                  const std::function<BondParams(int, int)>& params_for);
 
 // Updates every intact bond for one step and records breaks. Forces are written to the
-// per-bond output arrays; call gather_bond_forces afterwards.
+// per-bond output arrays (force on j, torques on i and j); the caller gathers them per
+// particle (Simulation::gather_and_kick, through csr_start / csr_bond).
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
                   std::vector<BondBreakEvent>& events);
-void gather_bond_forces(const BondModel& m, const BondState& b, ParticleState& s);
 // Elastic energy stored in the intact bonds, J.
 double bond_energy(const BondModel& m, const BondState& b);
 

@@ -20,11 +20,23 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
   // A cell of edge >= the largest interaction distance: neighbours are in the 27 cells around.
   const double h = 2 * rmax + skin;
   // Cell edge per axis: at least h, and coarse enough that no axis has more than 1024 cells.
+  // Coarser still if the box is huge for its particle count (a run that blows up scatters
+  // its spheres): never more than ~4 cells per particle, so memory stays O(N).
   int dims[3];
   double edge[3];
   for (int d = 0; d < 3; ++d) {
+    if (!std::isfinite(lo[d]) || !std::isfinite(hi[d])) throw UserError("neighbour grid: a particle position is not finite");
     edge[d] = std::max(h, (hi[d] - lo[d]) / 1000.0);
-    dims[d] = static_cast<int>((hi[d] - lo[d]) / edge[d]) + 1;
+  }
+  const double max_cells = std::max(64.0, 4.0 * n);
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      dims[d] = static_cast<int>((hi[d] - lo[d]) / edge[d]) + 1;
+      cells *= dims[d];
+    }
+    if (cells <= max_cells) break;
+    for (double& e : edge) e *= 1.5;
   }
   const long ncell = static_cast<long>(dims[0]) * dims[1] * dims[2];
   cell_of_.resize(n);

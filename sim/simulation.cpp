@@ -80,7 +80,7 @@ TimeStepReport Simulation::prepare() {
   zero_forces();
   pair_contacts();
   wall_contacts();
-  gather_bond_forces(bond_model, bonds, state);  // bonds start stress-free: zero
+  gather_and_kick(false);  // bonds start stress-free: zero
   return r;
 }
 
@@ -100,9 +100,7 @@ void Simulation::move_walls() {
   }
 }
 
-void Simulation::maybe_rebuild() {
-  const double d2max = parallel_max(model.size(), [&](long p) { return (state.x[p] - x_at_build_[p]).squaredNorm(); });
-  const double dmax = std::sqrt(d2max);
+void Simulation::maybe_rebuild(double dmax) {
   double wmax = 0;
   for (const auto& w : walls) wmax = std::max(wmax, w.moved_since_build());
   if (2 * dmax >= skin_ || dmax + wmax >= skin_) rebuild();
@@ -210,18 +208,6 @@ void Simulation::pair_contacts() {
     pair_torque_i_[k] = (ai * n).cross(-out.force) +
                         rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
   });
-  const int n = model.size();
-  parallel_for(n, [&](long p) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
-      const int k = pair_csr_[q];
-      if (!pair_touch_[k]) continue;
-      if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
-      else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
-    }
-    state.f[p] += f;
-    state.t[p] += t;
-  });
 }
 
 void Simulation::wall_contacts() {
@@ -272,26 +258,47 @@ void Simulation::wall_contacts() {
   }
 }
 
-void Simulation::apply_damping_and_kick() {
+void Simulation::gather_and_kick(bool kick) {
+  // One pass per particle: the pair and bond results of this step (written per pair and per
+  // bond, so no two threads ever add to one particle), local damping, the second half kick.
   const int n = model.size();
   const double a = settings.local_damping;
   const double h = 0.5 * dt;
+  const bool bonded = !bond_model.csr_start.empty();
   parallel_for(n, [&](long p) {
-    if (a > 0) {
+    Vec3 f = state.f[p], t = state.t[p];
+    for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
+      const int k = pair_csr_[q];
+      if (!pair_touch_[k]) continue;
+      if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
+      else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
+    }
+    if (bonded)
+      for (int q = bond_model.csr_start[p]; q < bond_model.csr_start[p + 1]; ++q) {
+        const int k = bond_model.csr_bond[q];
+        if (!bonds.intact[k]) continue;
+        if (bond_model.j[k] == p) { f += bonds.force_j[k]; t += bonds.torque_j[k]; }
+        else { f -= bonds.force_j[k]; t += bonds.torque_i[k]; }
+      }
+    if (kick && a > 0) {
       // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall
       // 2004, eq. 1); it removes kinetic energy without touching the static equilibrium.
       for (int d = 0; d < 3; ++d) {
         const double v = state.v[p][d], w = state.w[p][d];
-        state.f[p][d] -= a * std::abs(state.f[p][d]) * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
-        state.t[p][d] -= a * std::abs(state.t[p][d]) * (w > 0 ? 1.0 : w < 0 ? -1.0 : 0.0);
+        f[d] -= a * std::abs(f[d]) * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+        t[d] -= a * std::abs(t[d]) * (w > 0 ? 1.0 : w < 0 ? -1.0 : 0.0);
       }
     }
-    state.v[p] += h * model.inv_mass[p] * state.f[p];
-    state.w[p] += h * model.inv_inertia[p] * state.t[p];
+    state.f[p] = f;
+    state.t[p] = t;
+    if (kick) {
+      state.v[p] += h * model.inv_mass[p] * f;
+      state.w[p] += h * model.inv_inertia[p] * t;
+    }
   });
 }
 
-void Simulation::check_blow_up() {
+void Simulation::check_blow_up(bool displaced) {
   const int n = model.size();
   double vmax = 0;
   bool bad = false;
@@ -301,10 +308,11 @@ void Simulation::check_blow_up() {
     vmax = std::max(vmax, v2);
   }
   vmax = std::sqrt(vmax);
-  if (bad || vmax > settings.max_speed) {
+  if (bad || displaced || vmax > settings.max_speed) {
     std::ostringstream m;
     m << "the run blew up at step " << step_count << " (t = " << time << " s): ";
     if (bad) m << "a particle position or velocity is NaN/inf";
+    else if (displaced) m << "a particle moved more than 1000 neighbour skins since the last neighbour search";
     else m << "a particle moves at " << vmax << " m/s (limit solver.max_speed = " << settings.max_speed << " m/s)";
     m << ". Likely cause: the time step (" << dt << " s) is too large for the stiffest bond or "
       << "contact (lower solver.time_step or the safety fractions), or particles overlap at the start.";
@@ -315,26 +323,33 @@ void Simulation::check_blow_up() {
 void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
-  // Stage 1: first half kick and drift (velocity Verlet).
-  parallel_for(n, [&](long p) {
+  const bool ext = !external_force.empty();
+  // Stage 1: first half kick and drift (velocity Verlet); the forces, once used, restart
+  // from gravity and the external loads; and how far the spheres moved since the last build.
+  const double d2max = parallel_max(n, [&](long p) {
     state.v[p] += h * model.inv_mass[p] * state.f[p];
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
     state.x[p] += dt * state.v[p];
+    state.f[p] = model.mass[p] * settings.gravity;
+    if (ext) state.f[p] += external_force[p];
+    state.t[p].setZero();
+    return (state.x[p] - x_at_build_[p]).squaredNorm();
   });
   // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
   move_walls();
-  maybe_rebuild();
+  // A sphere that jumped more than its own radius in a step has blown up: say so now, before
+  // the neighbour search chases it.
+  if (!(d2max < 1e6 * skin_ * skin_)) check_blow_up(true);
+  maybe_rebuild(std::sqrt(d2max));
   // Stage 3: forces at the new positions. The incremental laws use the mid-step velocities,
   // which makes their displacement increments exact: v_half dt = x(t+dt) - x(t).
-  zero_forces();
   pair_contacts();
   wall_contacts();
   new_breaks.clear();
   update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks);
   total_breaks += static_cast<std::int64_t>(new_breaks.size());
-  gather_bond_forces(bond_model, bonds, state);
-  // Stage 4: damping, second half kick.
-  apply_damping_and_kick();
+  // Stage 4: gather, damping, second half kick.
+  gather_and_kick(true);
   ++step_count;
   time += dt;
   if (step_count % settings.check_interval == 0) check_blow_up();

@@ -50,7 +50,8 @@ class Simulation {
 
   // Call once the particles, bonds and walls are in place.
   TimeStepReport prepare();
-  // One step: kick, drift, walls, neighbours, forces (contacts, walls, bonds), damping, kick.
+  // One step: kick and drift, walls, neighbours, forces (contacts, walls, bonds), then a
+  // gather per particle with damping and the second kick.
   void step();
   int add_wall(Wall w);
   double kinetic_energy() const;
@@ -61,13 +62,13 @@ class Simulation {
 
  private:
   void move_walls();
-  void maybe_rebuild();
+  void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();
   void pair_contacts();
   void wall_contacts();
-  void apply_damping_and_kick();
-  void check_blow_up();
+  void gather_and_kick(bool kick);
+  void check_blow_up(bool displaced = false);
 
   NeighborGrid grid_;
   std::vector<std::pair<int, int>> pairs_;

@@ -148,12 +148,18 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
   res.bonds_intact_end = s.bonds.count_intact();
   res.curve = analyse_curve(res.disp, res.force);
   res.modulus = apparent_modulus(res.curve.slope, T.span, setup.geometry.diameter);
-  // Action = reaction in the linear phase: indenter force = support reactions - weight
-  // (the stem's inertia is small there when loading is quasi-static).
+  // Quasi-static equilibrium over the linear window: indenter force = support reactions -
+  // weight, up to the stem's inertia (rms of the gap / mean force).
+  double sq = 0, fsum = 0;
+  int cnt = 0;
   for (int k = 0; k < res.curve.peak_index; ++k)
-    if (res.force[k] > res.curve.fit_lo && res.force[k] < res.curve.fit_hi)
-      res.max_action_reaction_error = std::max(
-          res.max_action_reaction_error, std::abs(res.force[k] - (res.support_force[k] - weight)) / res.force[k]);
+    if (res.force[k] > res.curve.fit_lo && res.force[k] < res.curve.fit_hi) {
+      const double gap = res.force[k] - (res.support_force[k] - weight);
+      sq += gap * gap;
+      fsum += res.force[k];
+      ++cnt;
+    }
+  res.equilibrium_error = cnt ? std::sqrt(sq / cnt) / (fsum / cnt) : 0.0;
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (out) {
     out->write_snapshot(s);

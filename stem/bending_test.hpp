@@ -55,7 +55,7 @@ struct BendingResult {
   SpecimenInfo specimen;
   int bonds_intact_end = 0;
   std::int64_t breaks = 0;
-  double max_action_reaction_error = 0;  // |F_indenter - F_supports - weight| / F_indenter at rest
+  double equilibrium_error = 0;  // rms(F_indenter - (F_supports - weight)) / mean F, linear window
   std::vector<double> time, disp, force, support_force;
   std::string h5_path, csv_path;
 };
