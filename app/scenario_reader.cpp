@@ -30,6 +30,13 @@ toml::node_view<const toml::node> ScenarioReader::node(const std::string& key) c
   return toml::node_view<const toml::node>(root_.at_path(key).node());
 }
 
+toml::node_view<const toml::node> ScenarioReader::lookup(const std::string& key, bool has_default) {
+  used_.insert(key);
+  auto n = node(key);
+  if (!n && !has_default) fail(key, "", "missing (required)");
+  return n;
+}
+
 bool ScenarioReader::has(const std::string& key) const { return root_.at_path(key).node() != nullptr; }
 
 static std::string show(const toml::node& n) {
@@ -66,12 +73,8 @@ void ScenarioReader::check_range(const std::string& key, const std::string& show
 }
 
 double ScenarioReader::quantity(const std::string& key, sim::Dim dim, std::optional<double> def, Range r) {
-  used_.insert(key);
-  auto n = node(key);
-  if (!n) {
-    if (!def) fail(key, "", "missing (required)");
-    return *def;
-  }
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
   const double v = to_si(key, *n.node(), dim);
   check_range(key, show(*n.node()), v, dim, r);
   return v;
@@ -82,12 +85,8 @@ double ScenarioReader::number(const std::string& key, std::optional<double> def,
 }
 
 int ScenarioReader::integer(const std::string& key, std::optional<int> def, int lo, int hi) {
-  used_.insert(key);
-  auto n = node(key);
-  if (!n) {
-    if (!def) fail(key, "", "missing (required)");
-    return *def;
-  }
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
   auto i = n.as_integer();
   if (!i) fail(key, show(*n.node()), "expected an integer");
   const long long v = i->get();
@@ -96,12 +95,8 @@ int ScenarioReader::integer(const std::string& key, std::optional<int> def, int 
 }
 
 std::string ScenarioReader::string(const std::string& key, std::optional<std::string> def) {
-  used_.insert(key);
-  auto n = node(key);
-  if (!n) {
-    if (!def) fail(key, "", "missing (required)");
-    return *def;
-  }
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
   auto s = n.as_string();
   if (!s) fail(key, show(*n.node()), "expected a string");
   return s->get();
@@ -118,12 +113,8 @@ std::string ScenarioReader::choice(const std::string& key, std::optional<std::st
 }
 
 std::vector<int> ScenarioReader::int_list(const std::string& key, std::optional<std::vector<int>> def, int lo, int hi) {
-  used_.insert(key);
-  auto n = node(key);
-  if (!n) {
-    if (!def) fail(key, "", "missing (required)");
-    return *def;
-  }
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
   auto arr = n.as_array();
   if (!arr || arr->empty()) fail(key, show(*n.node()), "expected a non-empty array of integers");
   std::vector<int> out;
@@ -137,12 +128,8 @@ std::vector<int> ScenarioReader::int_list(const std::string& key, std::optional<
 }
 
 sim::Vec3 ScenarioReader::vector3(const std::string& key, sim::Dim dim, std::optional<sim::Vec3> def) {
-  used_.insert(key);
-  auto n = node(key);
-  if (!n) {
-    if (!def) fail(key, "", "missing (required)");
-    return *def;
-  }
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
   auto arr = n.as_array();
   if (!arr || arr->size() != 3) fail(key, show(*n.node()), "expected an array of 3 values");
   sim::Vec3 v;

@@ -42,6 +42,9 @@ class ScenarioReader {
 
  private:
   toml::node_view<const toml::node> node(const std::string& key) const;
+  // Marks the key as read; its node, or an empty view if it is absent and has a default
+  // (absent without a default is an error).
+  toml::node_view<const toml::node> lookup(const std::string& key, bool has_default);
   double to_si(const std::string& key, const toml::node& n, sim::Dim dim) const;
   void check_range(const std::string& key, const std::string& shown, double v, sim::Dim dim, Range r) const;
   std::string path_, text_;
