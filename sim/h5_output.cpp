@@ -152,6 +152,9 @@ void H5Output::write_static(const Simulation& s) {
   write_1d(g, "material", H5T_NATIVE_INT32, m.material, nullptr);
   std::vector<std::int32_t> tag(m.tag.begin(), m.tag.end());
   write_1d(g, "tag", H5T_NATIVE_INT32, tag, nullptr);
+  std::vector<std::int32_t> index(m.size());
+  for (int p = 0; p < m.size(); ++p) index[p] = p;
+  write_1d(g, "index", H5T_NATIVE_INT32, index, nullptr);  // XDMF point connectivity
   std::vector<double> x0;
   for (const auto& x : s.state.x) x0.insert(x0.end(), {x.x(), x.y(), x.z()});
   write_2d(g, "initial_position", H5T_NATIVE_DOUBLE, x0, 3, "m");
@@ -267,7 +270,9 @@ void H5Output::write_xdmf() {
       std::snprintf(g, sizeof g, "/snapshots/%06d", k);
       o << " <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n  <Time Value=\"" << snap_time_[k] << "\"/>\n";
       if (kind == 0) {
-        o << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
+        o << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n"
+          << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << n << " 1\">" << h5
+          << ":/particles/index</DataItem>\n  </Topology>\n";
       } else {
         o << "  <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << snap_bonds_[k] << "\">\n"
           << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << snap_bonds_[k] << " 2\">"

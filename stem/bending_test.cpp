@@ -68,11 +68,9 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
   res.time_step = rig.time_step;
   res.dt = s.dt;
   const int w_left = rig.support_left, w_right = rig.support_right, w_ind = rig.indenter;
-  const double weight = res.specimen.particle_density > 0 ? [&] {
-    double m = 0;
-    for (double mm : s.model.mass) m += mm;
-    return m * -s.settings.gravity.z();
-  }() : 0.0;
+  double mass = 0;
+  for (double m : s.model.mass) mass += m;
+  const double weight = mass * -s.settings.gravity.z();  // N, carried by the supports
 
   // Duration estimate: ramp (average half speed) plus travel to max displacement.
   const double t_end = T.max_displacement / T.speed + 0.5 * T.ramp_time;
@@ -112,8 +110,17 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
 
   double peak = 0;
   bool seen_peak_drop = false;
+  // A run that fails (a blow-up) leaves its file marked "failed: ..." and no curve.csv.
+  auto step_or_fail = [&] {
+    try {
+      s.step();
+    } catch (const sim::UserError& e) {
+      if (out) out->finish(std::string("failed: ") + e.what());
+      throw;
+    }
+  };
   while (true) {
-    s.step();
+    step_or_fail();
     if (out && !s.new_breaks.empty()) out->append_breaks(s.new_breaks);
     const double disp = -s.walls[w_ind].displacement.z();
     const bool record = s.step_count % rec_every == 0;

@@ -32,8 +32,28 @@ lo, hi = x0.min(axis=0) - 1e-3, x0.max(axis=0) + 1e-3
 assert np.all((b["x"] >= lo[0]) & (b["x"] <= hi[0])), "break outside the stem"
 assert set(np.unique(b["mode"])) <= {1, 2}
 assert f["particles/radius"].attrs["unit"] in (b"m", "m")
-xdmf = open(os.path.join(d, "run.xdmf")).read()
-assert "Polyvertex" in xdmf and "Polyline" in xdmf and "run.h5:/snapshots/" in xdmf
+# The XDMF file: well-formed XML, two temporal collections, and every HDF5 reference points at
+# an existing dataset whose shape is the one declared.
+import xml.etree.ElementTree as ET
+root = ET.parse(os.path.join(d, "run.xdmf")).getroot()
+grids = root.find("Domain").findall("Grid")
+assert [g.get("Name") for g in grids] == ["particles", "bonds"], [g.get("Name") for g in grids]
+for g in grids:
+    steps = g.findall("Grid")
+    assert len(steps) == len(snaps), (len(steps), len(snaps))
+    times = [float(s.find("Time").get("Value")) for s in steps]
+    assert times == sorted(times)
+n_refs = 0
+for item in root.iter("DataItem"):
+    if item.get("Format") != "HDF":
+        continue
+    fname, path = item.text.strip().split(":", 1)
+    assert fname == "run.h5", fname
+    dims = tuple(int(v) for v in item.get("Dimensions").split())
+    shape = f[path].shape
+    assert shape == dims or (dims[1:] == (1,) and shape == dims[:1]) or (shape == (0,) and dims in ((0,), (0, 2))) or (len(shape) == 2 and shape[0] == 0 and dims[0] == 0), (path, shape, dims)
+    n_refs += 1
+assert n_refs > 4 * len(snaps)
 csv = open(os.path.join(d, "curve.csv")).read().splitlines()
 assert csv[0].startswith("# stemcut") and "complete" in csv[0] and len(csv) == curve.shape[0] + 2
-print(f"layout ok: {curve.shape[0]} curve rows, {len(b)} breaks, {n0} bonds, {len(snaps)} snapshots")
+print(f"layout ok: {curve.shape[0]} curve rows, {len(b)} breaks, {n0} bonds, {len(snaps)} snapshots, {n_refs} XDMF references checked")
