@@ -14,6 +14,8 @@
 #include "app/lab_scenario.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_reader.hpp"
+#include "sim/triangle_mesh.hpp"
+#include "sim/units.hpp"
 
 namespace app {
 
@@ -110,6 +112,31 @@ int cmd_run(const RunArgs& a) {
               std::abs(d) < 2.0 ? "QUASI-STATIC" : "NOT quasi-static: lower test.speed");
   std::printf("outputs in %s/speed_full/ and %s/speed_half/\n", dir.c_str(), dir.c_str());
   return std::abs(d) < 2.0 ? 0 : 1;
+}
+
+int cmd_mesh_cylinder(const MeshArgs& a) {
+  auto q = [](const std::string& opt, const std::string& v, sim::Dim d) {
+    try {
+      return sim::parse_quantity(v, d);
+    } catch (const std::invalid_argument& e) {
+      throw sim::UserError("--" + opt + " " + v + ": " + e.what());
+    }
+  };
+  const double d = q("diameter", a.diameter, sim::Dim::length), len = q("length", a.length, sim::Dim::length);
+  double unit = 0;
+  try {
+    unit = sim::unit_factor(a.unit, sim::Dim::length);
+  } catch (const std::invalid_argument& e) {
+    throw sim::UserError("--unit " + a.unit + ": " + e.what());
+  }
+  const auto m = sim::make_cylinder_mesh(0.5 * d, len, a.segments);
+  std::ostringstream c;
+  c << "stemcut mesh cylinder --diameter \"" << a.diameter << "\" --length \"" << a.length << "\" --segments "
+    << a.segments << " --unit " << a.unit << "; axis y, centred at the origin; units: " << a.unit;
+  sim::write_obj(*m, a.out, unit, c.str());
+  std::printf("wrote %s: %zu vertices, %zu triangles, coordinates in %s\n", a.out.c_str(), m->vertices().size(),
+              m->triangles().size(), a.unit.c_str());
+  return 0;
 }
 
 int cmd_bench(const BenchArgs& a) {

@@ -13,6 +13,11 @@ struct BenchArgs {
   long warmup = 200;
   std::vector<int> threads;
 };
+struct MeshArgs {
+  std::string diameter, length, unit = "mm", out;
+  int segments = 72;
+};
 int cmd_run(const RunArgs& a);
+int cmd_mesh_cylinder(const MeshArgs& a);
 int cmd_bench(const BenchArgs& a);
 }  // namespace app

@@ -1,5 +1,8 @@
 #include "app/lab_scenario.hpp"
 
+#include <filesystem>
+
+#include "sim/mesh_io.hpp"
 #include "stem/cks.hpp"
 
 namespace app {
@@ -86,6 +89,31 @@ stem::BendingSetup read_bending_setup(ScenarioReader& r) {
   t.stop_drop_fraction = r.number("test.stop_drop_fraction", t.stop_drop_fraction, {0, 1, true, true});
   t.record_interval = r.quantity("test.record_interval", Dim::time, 0.0, Range::non_negative());
   t.snapshots = r.integer("test.snapshots", t.snapshots, 0, 10000);
+  if (r.has("test.indenter_mesh")) {
+    // a path relative to the scenario file's folder
+    const std::string rel = r.string("test.indenter_mesh", std::nullopt);
+    // the length unit of the file's coordinates: a unit name ("mm") or a length ("0.001 m")
+    const std::string u = r.string("test.mesh_unit", std::nullopt);
+    double unit = 0;
+    try {
+      unit = sim::unit_factor(u, Dim::length);
+    } catch (const std::invalid_argument&) {
+      try {
+        unit = sim::parse_quantity(u, Dim::length);
+      } catch (const std::invalid_argument& e) {
+        r.fail("test.mesh_unit", "\"" + u + "\"", std::string("a length unit (m, cm, mm, um) or a length: ") + e.what());
+      }
+    }
+    if (!(unit > 0)) r.fail("test.mesh_unit", "\"" + u + "\"", "must be a positive length");
+    const auto path = (std::filesystem::path(r.path()).parent_path() / rel).lexically_normal().string();
+    try {
+      t.indenter_mesh = sim::load_mesh(path, unit);
+    } catch (const sim::UserError& e) {
+      r.fail("test.indenter_mesh", "\"" + rel + "\"", e.what());
+    }
+  } else if (r.has("test.mesh_unit")) {
+    r.fail("test.mesh_unit", "", "only meaningful with test.indenter_mesh");
+  }
   s.reference_peak = r.quantity("reference.peak_force", Dim::force, s.reference_peak, Range::positive());
   s.reference_modulus = r.quantity("reference.elastic_modulus", Dim::pressure, s.reference_modulus, Range::positive());
   if (t.span >= g.length) r.fail("test.span", "", "the span must be shorter than stem.length");

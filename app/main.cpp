@@ -1,6 +1,7 @@
 // stemcut: the command-line program. Subcommands in the spirit of git:
 //   stemcut run FILE [--out DIR] [--rate-check]   run a scenario (a lab test)
 //   stemcut bench [--steps N]                       engine speed, ns per particle-step
+//   stemcut mesh cylinder --diameter D --length L --out FILE   a rod mesh for fixtures
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -26,10 +27,20 @@ int main(int argc, char** argv) {
   c_bench->add_option("--steps", bench.steps, "timed steps per configuration")->check(CLI::PositiveNumber);
   c_bench->add_option("--warmup", bench.warmup, "untimed steps first")->check(CLI::NonNegativeNumber);
   c_bench->add_option("--threads", bench.threads, "thread counts to run (default: 1 and all cores)");
+  app::MeshArgs mesh;
+  auto* c_mesh = cli.add_subcommand("mesh", "generate a fixture or tool mesh (OBJ)");
+  auto* c_cyl = c_mesh->add_subcommand("cylinder", "a closed rod about the y axis, centred at the origin");
+  c_mesh->require_subcommand(1);
+  c_cyl->add_option("--diameter", mesh.diameter, "e.g. \"10 mm\"")->required();
+  c_cyl->add_option("--length", mesh.length, "e.g. \"12 mm\"")->required();
+  c_cyl->add_option("--segments", mesh.segments, "facets round the circumference")->check(CLI::Range(3, 100000));
+  c_cyl->add_option("--unit", mesh.unit, "length unit of the file's coordinates (m, cm, mm)");
+  c_cyl->add_option("--out", mesh.out, "output .obj file")->required();
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
     if (*c_bench) return app::cmd_bench(bench);
+    if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
   } catch (const sim::UserError& e) {
     std::fprintf(stderr, "stemcut: error: %s\n", e.what());
     return 2;

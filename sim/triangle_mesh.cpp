@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -154,6 +156,44 @@ std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, 
       t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
   return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "rectangle");
+}
+
+}  // namespace sim
+
+namespace sim {
+
+std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, int segments) {
+  if (!(radius > 0) || !(length > 0) || segments < 3)
+    throw UserError("cylinder mesh needs radius > 0, length > 0 and at least 3 segments");
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> t;
+  const double h = 0.5 * length;
+  for (int k = 0; k < segments; ++k) {
+    const double a = 2 * kPi * k / segments;
+    v.emplace_back(radius * std::cos(a), -h, radius * std::sin(a));
+    v.emplace_back(radius * std::cos(a), h, radius * std::sin(a));
+  }
+  const int c0 = static_cast<int>(v.size());
+  v.emplace_back(0, -h, 0);
+  v.emplace_back(0, h, 0);
+  for (int k = 0; k < segments; ++k) {
+    const int a0 = 2 * k, a1 = 2 * k + 1, b0 = 2 * ((k + 1) % segments), b1 = b0 + 1;
+    t.push_back({a0, b0, b1});  // side, outward normal
+    t.push_back({a0, b1, a1});
+    t.push_back({c0, b0, a0});  // cap at -h (normal -y)
+    t.push_back({c0 + 1, a1, b1});  // cap at +h (normal +y)
+  }
+  return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "cylinder");
+}
+
+void write_obj(const TriangleMesh& mesh, const std::string& path, double length_unit,
+               const std::string& comment) {
+  std::ofstream o(path);
+  if (!o) throw UserError("cannot write mesh file '" + path + "'");
+  o << "# " << comment << "\n" << std::setprecision(12);
+  for (const auto& p : mesh.vertices()) o << "v " << p.x() / length_unit << " " << p.y() / length_unit << " " << p.z() / length_unit << "\n";
+  for (const auto& f : mesh.triangles()) o << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  if (!o) throw UserError("cannot write mesh file '" + path + "'");
 }
 
 }  // namespace sim

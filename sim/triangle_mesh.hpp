@@ -62,3 +62,12 @@ Feature closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, c
 std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, int ny);
 
 }  // namespace sim
+
+namespace sim {
+// A closed cylinder about the local y axis, centred at the origin: `segments` facets round,
+// with flat end caps (a rod for fixtures, or a test body). Outward-facing triangles.
+std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, int segments);
+// Writes the mesh as Wavefront OBJ, coordinates divided by `length_unit` (1e-3: millimetres).
+void write_obj(const TriangleMesh& mesh, const std::string& path, double length_unit,
+               const std::string& comment);
+}  // namespace sim

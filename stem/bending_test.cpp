@@ -51,6 +51,14 @@ BendingRig build_bending_rig(const BendingSetup& setup) {
   rig.support_left = s.add_wall(rod("support_left", steel, {-0.5 * T.span, 0, zs}, rs, hl));
   rig.support_right = s.add_wall(rod("support_right", steel, {0.5 * T.span, 0, zs}, rs, hl));
   sim::Wall ind = rod("indenter", steel, {0, 0, rig.specimen.z_max + ri + T.gap}, ri, hl);
+  if (T.indenter_mesh) {
+    // the mesh's lowest point sits where the rod's would
+    double zmin = 1e300;
+    for (const auto& v : T.indenter_mesh->vertices()) zmin = std::min(zmin, v.z());
+    ind.kind = sim::WallKind::mesh;
+    ind.mesh = T.indenter_mesh;
+    ind.origin = {0, 0, rig.specimen.z_max + T.gap - zmin};
+  }
   ind.motion.velocity = sim::Vec3(0, 0, -T.speed);
   ind.motion.ramp_time = T.ramp_time;
   rig.indenter = s.add_wall(ind);

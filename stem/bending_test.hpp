@@ -24,6 +24,9 @@ struct BendingSpec {
   double stop_drop_fraction = 0.3;   // stop once the force falls below this x peak after it
   double record_interval = 0;        // s between curve rows; 0 = 1/2000 of the run
   int snapshots = 20;                // particle snapshots over the run (0 = none)
+  // Optional: the indenter as a triangle mesh (axis along the mesh's y, centred at its
+  // origin) instead of the analytic rod; contact then goes through FCL.
+  std::shared_ptr<sim::TriangleMesh> indenter_mesh;
 };
 
 struct BendingSetup {

@@ -1,10 +1,14 @@
 // The stem generator (counts, bounds, tissues, bonds) and a reduced bending run that fractures.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "app/lab_scenario.hpp"
 #include "stem/bending_test.hpp"
 #include "stem/packing.hpp"
+#include "sim/triangle_mesh.hpp"
 
 TEST_CASE("Stem packing: counts, bounds and tissues", "[stem]") {
   stem::CylinderSpec spec;  // 6 mm x 100 mm, pitch 1.02 mm, rings 6 + 10, r = 0.5 mm
@@ -65,4 +69,40 @@ TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
   CHECK(res.curve.peak_force > 100);
   CHECK(res.bonds_intact_end < res.specimen.bonds);
   CHECK(res.curve.slope > 0);
+}
+
+TEST_CASE("Bending with a mesh indenter (FCL) gives the analytic rod's curve", "[stem][bending][mesh]") {
+  app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
+  auto setup = app::read_bending_setup(r);
+  stem::RunOptions opt;
+  const auto rod = stem::run_bending(setup, opt);
+  // 71 facets: no vertex row at the bottom, so the stem meets flat facets, not the one edge
+  // that lies exactly on the analytic cylinder
+  setup.test.indenter_mesh = sim::make_cylinder_mesh(0.5 * setup.test.indenter_diameter, 12e-3, 71);
+  const auto mesh = stem::run_bending(setup, opt);
+  INFO("rod: peak " << rod.curve.peak_force << " N, slope " << rod.curve.slope << " N/m; mesh: peak "
+                    << mesh.curve.peak_force << " N, slope " << mesh.curve.slope << " N/m");
+  CHECK(mesh.fractured);
+  CHECK(mesh.curve.peak_force == Approx(rod.curve.peak_force).epsilon(0.02));
+  CHECK(mesh.curve.slope == Approx(rod.curve.slope).epsilon(0.03));
+}
+
+TEST_CASE("Scenario: a missing indenter mesh names the file, the key and the value", "[input][mesh]") {
+  const std::string path = (std::filesystem::temp_directory_path() / "sc_missing_mesh.toml").string();
+  std::ifstream in("scenarios/tests/tiny_bending_mesh_indenter.toml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  const std::string from = "../../meshes/indenter_rod_d10mm_l12mm.obj";
+  t.replace(t.find(from), from.size(), "no_such_rod.stl");
+  std::ofstream(path) << t;
+  std::string msg;
+  try {
+    app::ScenarioReader rr(path);
+    app::read_bending_setup(rr);
+  } catch (const sim::UserError& e) {
+    msg = e.what();
+  }
+  CHECK_THAT(msg, Catch::Contains(path) && Catch::Contains("test.indenter_mesh") && Catch::Contains("no_such_rod.stl") &&
+                      Catch::Contains("does not exist"));
 }
