@@ -48,8 +48,9 @@ stem::BendingResult run_once(const stem::BendingSetup& setup, const std::string&
 
 void print_bending(const stem::BendingSetup& s, const stem::BendingResult& r, const std::string& dir) {
   const double ref_slope = stem::beam_slope(s.reference_modulus, s.test.span, s.geometry.diameter);
-  std::printf("\nthree-point bending, span %.1f mm, indenter %.1f mm, speed %.4g m/s\n", s.test.span * 1e3,
-              s.test.indenter_diameter * 1e3, s.test.speed);
+  std::printf("\nthree-point bending, span %.1f mm, indenter %.1f mm, speed %.4g m/s%s\n", s.test.span * 1e3,
+              s.test.indenter_diameter * 1e3, s.test.speed,
+              r.interrupted ? "\n  INTERRUPTED: partial results of an unfinished run" : "");
   std::printf("  bond disk: %s\n", s.bond.reading == stem::DiskReading::absolute_radius
                                        ? "absolute radius (bond.disk_radius)"
                                        : "scale x smaller particle radius (bond.disk_scale)");
@@ -70,6 +71,7 @@ void print_bending(const stem::BendingSetup& s, const stem::BendingResult& r, co
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView), curve.csv, summary.csv, run.log\n", dir.c_str());
   std::ofstream csv(dir + "/summary.csv");
   csv << "quantity,simulated,physical,unit,error_pct\n";
+  csv << "status," << (r.interrupted ? "interrupted" : "complete") << ",,-,\n";
   csv << "peak_force," << r.curve.peak_force << "," << s.reference_peak << ",N," << pct(r.curve.peak_force, s.reference_peak) << "\n";
   csv << "linear_slope," << r.curve.slope * 1e-3 << "," << ref_slope * 1e-3 << ",N/mm," << pct(r.curve.slope, ref_slope) << "\n";
   csv << "apparent_modulus," << r.modulus << "," << s.reference_modulus << ",Pa," << pct(r.modulus, s.reference_modulus) << "\n";
