@@ -90,6 +90,9 @@ BendingResult run_bending(const BendingSetup& setup, const RunOptions& opt) {
   std::unique_ptr<sim::H5Output> out;
   if (!opt.output_dir.empty()) {
     std::filesystem::create_directories(opt.output_dir);
+    // Files of an earlier run in this folder must not pass for this run's results.
+    for (const char* stale : {"curve.csv", "summary.csv", "run.xdmf"})
+      std::filesystem::remove(std::filesystem::path(opt.output_dir) / stale);
     res.h5_path = opt.output_dir + "/run.h5";
     res.csv_path = opt.output_dir + "/curve.csv";
     out = std::make_unique<sim::H5Output>(
