@@ -144,8 +144,7 @@ int cmd_mesh_cylinder(const MeshArgs& a) {
 int cmd_bench(const BenchArgs& a) {
   // The fixed workload: the default stem of scenarios/bending.toml (1,666 bonded spheres)
   // with its supports and indenter, stepped a fixed number of times.
-  const std::string file = "scenarios/bending.toml";
-  ScenarioReader reader(file);
+  ScenarioReader reader(a.scenario);
   stem::BendingSetup setup = read_bending_setup(reader);
   reader.check_all_used();
   std::vector<int> threads = a.threads;

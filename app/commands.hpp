@@ -12,6 +12,7 @@ struct BenchArgs {
   long steps = 20000;
   long warmup = 200;
   std::vector<int> threads;
+  std::string scenario = "scenarios/bending.toml";
 };
 struct MeshArgs {
   std::string diameter, length, unit = "mm", out;

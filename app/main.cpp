@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   c_bench->add_option("--steps", bench.steps, "timed steps per configuration")->check(CLI::PositiveNumber);
   c_bench->add_option("--warmup", bench.warmup, "untimed steps first")->check(CLI::NonNegativeNumber);
   c_bench->add_option("--threads", bench.threads, "thread counts to run (default: 1 and all cores)");
+  c_bench->add_option("--scenario", bench.scenario, "the stem and rig to step (default: scenarios/bending.toml, from the repository root)");
   app::MeshArgs mesh;
   auto* c_mesh = cli.add_subcommand("mesh", "generate a fixture or tool mesh (OBJ)");
   auto* c_cyl = c_mesh->add_subcommand("cylinder", "a closed rod about the y axis, centred at the origin");
