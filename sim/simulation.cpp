@@ -165,6 +165,8 @@ void Simulation::rebuild() {
   }
 }
 
+// Forces back to gravity and the external loads (prepare(); step() does the same inside its
+// first pass over the particles, to save a pass).
 void Simulation::zero_forces() {
   const int n = model.size();
   parallel_for(n, [&](long p) {

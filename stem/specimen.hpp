@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/simulation.hpp"
+#include "stem/cks.hpp"
 #include "stem/packing.hpp"
 
 namespace stem {
@@ -24,10 +25,10 @@ struct BondSpec {
 };
 
 struct MaterialSpec {
-  sim::Material stem{"cks", 1014.0, 6.46e9, 0.4};
-  sim::Material steel{"steel", 7850.0, 2.054e11, 0.3};
-  sim::PairCoefficients stem_stem{0.40, 0.23, 0.34};
-  sim::PairCoefficients stem_steel{0.46, 0.31, 0.25};
+  sim::Material stem{"cks", cks::density, cks::youngs, cks::poisson};
+  sim::Material steel{"steel", cks::steel_density, cks::steel_youngs, cks::steel_poisson};
+  sim::PairCoefficients stem_stem{cks::e_cks_cks, cks::mu_cks_cks, cks::mur_cks_cks};
+  sim::PairCoefficients stem_steel{cks::e_cks_steel, cks::mu_cks_steel, cks::mur_cks_steel};
   // "bulk": sphere density scaled so the spheres carry the stem's real mass;
   // "particle": spheres have the bulk density (the packing then weighs less than the stem).
   bool mass_from_bulk = true;
