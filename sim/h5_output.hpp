@@ -1,7 +1,8 @@
 #pragma once
 // The run file: one HDF5 file per run (layout in docs/output.md) and an XDMF file beside it
-// for ParaView. Every append is flushed, and the root attribute `status` reads "running" until
-// the run ends, so a crashed or interrupted run leaves a readable file that says so.
+// for ParaView. Curve rows are flushed every 256 rows and at every snapshot, and the root
+// attribute `status` reads "running" until the run ends, so a killed run leaves a readable
+// file that says so.
 #include <string>
 #include <vector>
 
@@ -26,7 +27,6 @@ class H5Output {
   void flush();
   void finish(const std::string& status);        // "complete", "interrupted", "failed: ..."
   const std::string& path() const { return path_; }
-  int snapshots() const { return n_snap_; }
 
  private:
   void write_xdmf();

@@ -57,7 +57,10 @@ TimeStepReport Simulation::stable_time_step() const {
 
 TimeStepReport Simulation::prepare() {
   materials.finalize();
-  if (settings.threads > 0) omp_set_num_threads(settings.threads);
+  // threads = 0 means the process default (OMP_NUM_THREADS, else all cores), also after an
+  // earlier simulation in this process asked for another count
+  static const int default_threads = omp_get_max_threads();
+  omp_set_num_threads(settings.threads > 0 ? settings.threads : default_threads);
   const int n = model.size();
   if (static_cast<int>(state.x.size()) != n) throw UserError("particle state and model differ in size");
   state.f.assign(n, Vec3::Zero());
@@ -165,16 +168,10 @@ void Simulation::rebuild() {
   }
 }
 
-// Forces back to gravity and the external loads (prepare(); step() does the same inside its
-// first pass over the particles, to save a pass).
+// Forces back to gravity and the external loads; step() calls reset_force inside its first
+// pass over the particles instead, to save a pass.
 void Simulation::zero_forces() {
-  const int n = model.size();
-  parallel_for(n, [&](long p) {
-    state.f[p] = model.mass[p] * settings.gravity;
-    state.t[p].setZero();
-  });
-  if (!external_force.empty())
-    for (int p = 0; p < n; ++p) state.f[p] += external_force[p];
+  parallel_for(model.size(), [&](long p) { reset_force(p); });
 }
 
 void Simulation::pair_contacts() {
@@ -325,16 +322,13 @@ void Simulation::check_blow_up(bool displaced) {
 void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
-  const bool ext = !external_force.empty();
   // Stage 1: first half kick and drift (velocity Verlet); the forces, once used, restart
   // from gravity and the external loads; and how far the spheres moved since the last build.
   const double d2max = parallel_max(n, [&](long p) {
     state.v[p] += h * model.inv_mass[p] * state.f[p];
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
     state.x[p] += dt * state.v[p];
-    state.f[p] = model.mass[p] * settings.gravity;
-    if (ext) state.f[p] += external_force[p];
-    state.t[p].setZero();
+    reset_force(p);
     return (state.x[p] - x_at_build_[p]).squaredNorm();
   });
   // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.

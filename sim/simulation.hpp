@@ -65,6 +65,11 @@ class Simulation {
   void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();
+  void reset_force(long p) {
+    state.f[p] = model.mass[p] * settings.gravity;
+    if (!external_force.empty()) state.f[p] += external_force[p];
+    state.t[p].setZero();
+  }
   void pair_contacts();
   void wall_contacts();
   void gather_and_kick(bool kick);

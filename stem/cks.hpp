@@ -13,8 +13,4 @@ constexpr double steel_youngs = 2 * (1 + steel_poisson) * steel_shear;  // 2.054
 // contact coefficients (table1 level 0)
 constexpr double e_cks_steel = 0.46, mu_cks_steel = 0.31, mur_cks_steel = 0.25;
 constexpr double e_cks_cks = 0.40, mu_cks_cks = 0.23, mur_cks_cks = 0.34;
-// the study's calibrated bond optimum
-constexpr double kn_study = 9.68e9, ks_study = 3.56e9;     // N/m^3
-constexpr double sigma_study = 5.62e7, tau_study = 4.27e7;  // Pa
-constexpr double rb_study = 0.93;  // "bonded disk scale", written with the unit mm
 }  // namespace stem::cks

@@ -1,7 +1,6 @@
 // Energy and determinism: a bonded cluster vibrating freely without damping keeps its energy;
 // a repeated run, and a run on another number of threads, is bit-identical.
 #include <catch2/catch.hpp>
-#include <omp.h>
 #include <cmath>
 #include <random>
 
@@ -83,7 +82,6 @@ TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[e
     return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.indenter].force);
   };
   const auto a = run(1), b = run(1), c = run(2);
-  omp_set_num_threads(omp_get_num_procs());
   REQUIRE(a.second.z() > 0);  // the indenter is pressing on the stem
   CHECK(a.first == b.first);
   CHECK(a.first == c.first);
