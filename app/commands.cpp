@@ -11,9 +11,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/lab_run.hpp"
 #include "app/lab_scenario.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_reader.hpp"
+#include "stem/bending_test.hpp"
 #include "sim/triangle_mesh.hpp"
 #include "sim/units.hpp"
 
@@ -26,8 +28,10 @@ void on_signal(int) { g_interrupt = true; }
 
 double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
 
-stem::BendingResult run_once(const stem::BendingSetup& setup, const std::string& out_dir,
-                             const std::string& label, const std::string& scenario_text) {
+}  // namespace
+
+stem::LabResult run_lab_once(const stem::LabSetup& setup, const std::string& out_dir, const std::string& label,
+                             const std::string& scenario_text) {
   Progress prog(label);
   std::filesystem::create_directories(out_dir);
   prog.open_log(out_dir + "/run.log");
@@ -37,7 +41,7 @@ stem::BendingResult run_once(const stem::BendingSetup& setup, const std::string&
   opt.progress = [&](double f, double t, const std::string& st) { prog.update(f, t, st); };
   opt.log = [&](const std::string& m) { prog.log(m); };
   opt.interrupt = &g_interrupt;
-  auto r = stem::run_bending(setup, opt);
+  auto r = stem::run_lab(setup, opt);
   prog.end_line();
   std::ostringstream m;
   m << "done: " << r.steps << " steps, " << r.sim_time * 1e3 << " ms simulated, " << r.wall_seconds << " s wall"
@@ -46,70 +50,114 @@ stem::BendingResult run_once(const stem::BendingSetup& setup, const std::string&
   return r;
 }
 
-void print_bending(const stem::BendingSetup& s, const stem::BendingResult& r, const std::string& dir) {
-  const double ref_slope = stem::beam_slope(s.reference_modulus, s.test.span, s.geometry.diameter);
-  std::printf("\nthree-point bending, span %.1f mm, indenter %.1f mm, speed %.4g m/s%s\n", s.test.span * 1e3,
-              s.test.indenter_diameter * 1e3, s.test.speed,
+double reference_slope(const stem::LabSetup& s) {
+  return s.kind == stem::LabTest::bending ? stem::beam_slope(s.reference_modulus, s.bending.span, s.geometry.diameter)
+                                          : 0.0;
+}
+
+std::string describe_rig(const stem::LabSetup& s) {
+  std::ostringstream d;
+  d.precision(4);
+  switch (s.kind) {
+    case stem::LabTest::bending:
+      d << "three-point bending, span " << s.bending.span * 1e3 << " mm, indenter " << s.bending.indenter_diameter * 1e3
+        << " mm";
+      break;
+    case stem::LabTest::compression:
+      d << "radial compression between flat plates, segment " << s.geometry.length * 1e3 << " mm x "
+        << s.geometry.diameter * 1e3 << " mm";
+      break;
+    case stem::LabTest::tension:
+      d << "axial tension of a dog-bone, neck " << s.dogbone.neck_diameter * 1e3 << " mm x "
+        << s.dogbone.neck_length * 1e3 << " mm, fillet radius " << s.dogbone.fillet_radius * 1e3 << " mm, shoulders "
+        << s.dogbone.shoulder_diameter * 1e3 << " mm, " << s.dogbone.neck_rings << " rings across the neck radius";
+      break;
+    case stem::LabTest::shear:
+      d << "shear fracture, blade " << s.shear.blade_thickness * 1e3 << " mm thick, clearance "
+        << s.shear.clearance * 1e3 << " mm, stem " << s.geometry.length * 1e3 << " mm x " << s.geometry.diameter * 1e3
+        << " mm";
+      break;
+  }
+  d << ", speed " << s.test.speed << " m/s";
+  return d.str();
+}
+
+void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::string& dir) {
+  std::printf("\n%s%s\n", describe_rig(s).c_str(),
               r.interrupted ? "\n  INTERRUPTED: partial results of an unfinished run" : "");
   std::printf("  bond disk: %s\n", s.bond.reading == stem::DiskReading::absolute_radius
                                        ? "absolute radius (bond.disk_radius)"
                                        : "scale x smaller particle radius (bond.disk_scale)");
-  std::printf("  peak force           %10.2f N      physical %.2f N     error %+.1f %%\n", r.curve.peak_force,
-              s.reference_peak, pct(r.curve.peak_force, s.reference_peak));
-  std::printf("  linear-phase slope   %10.2f N/mm   physical %.2f N/mm  error %+.1f %%   (fit %.0f-%.0f N, %d points, R^2 %.4f)\n",
-              r.curve.slope * 1e-3, ref_slope * 1e-3, pct(r.curve.slope, ref_slope), r.curve.fit_lo, r.curve.fit_hi,
-              r.curve.fit_points, r.curve.slope_r2);
-  std::printf("  apparent modulus     %10.3e Pa     physical %.3e Pa  error %+.1f %%   (y = F S^3 / (48 E J))\n",
-              r.modulus, s.reference_modulus, pct(r.modulus, s.reference_modulus));
+  std::string sd = s.reference_peak_sd > 0 ? " +- " + std::to_string(s.reference_peak_sd).substr(0, 6) + " N" : "";
+  std::printf("  peak force           %10.2f N      physical %.2f N%s   error %+.1f %%\n", r.curve.peak_force,
+              s.reference_peak, sd.c_str(), pct(r.curve.peak_force, s.reference_peak));
+  const double ref_slope = reference_slope(s);
+  if (ref_slope > 0)
+    std::printf("  linear-phase slope   %10.2f N/mm   physical %.2f N/mm  error %+.1f %%   (fit %.0f-%.0f N, %d points, R^2 %.4f)\n",
+                r.curve.slope * 1e-3, ref_slope * 1e-3, pct(r.curve.slope, ref_slope), r.curve.fit_lo, r.curve.fit_hi,
+                r.curve.fit_points, r.curve.slope_r2);
+  else
+    std::printf("  linear-phase slope   %10.2f N/mm   (physical slope not published; fit %.0f-%.0f N, %d points, R^2 %.4f)\n",
+                r.curve.slope * 1e-3, r.curve.fit_lo, r.curve.fit_hi, r.curve.fit_points, r.curve.slope_r2);
+  if (s.kind == stem::LabTest::bending)
+    std::printf("  apparent modulus     %10.3e Pa     physical %.3e Pa  error %+.1f %%   (y = F S^3 / (48 E J))\n",
+                r.modulus, s.reference_modulus, pct(r.modulus, s.reference_modulus));
   std::printf("  displacement at peak %10.3f mm;  fractured: %s;  bonds %d -> %d (%lld broken)\n",
               r.curve.disp_at_peak * 1e3, r.fractured ? "yes" : "NO (stopped at max_displacement)",
               r.specimen.bonds, r.bonds_intact_end, static_cast<long long>(r.breaks));
-  std::printf("  equilibrium check    indenter vs supports - weight over the linear window: rms %.2f %% of the force\n",
+  std::printf("  equilibrium check    load cell vs the other fixtures - weight over the linear window: rms %.2f %% of the force\n",
               100 * r.equilibrium_error);
   std::printf("  run: %d spheres, %lld steps of %.3g s (%s), %.2f ms simulated, %.1f s wall\n", r.specimen.particles,
               static_cast<long long>(r.steps), r.dt, r.time_step.limited_by, r.sim_time * 1e3, r.wall_seconds);
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView), curve.csv, summary.csv, run.log\n", dir.c_str());
   std::ofstream csv(dir + "/summary.csv");
   csv << "quantity,simulated,physical,unit,error_pct\n";
+  csv << "test," << stem::lab_test_name(s.kind) << ",,-,\n";
   csv << "status," << (r.interrupted ? "interrupted" : "complete") << ",,-,\n";
   csv << "peak_force," << r.curve.peak_force << "," << s.reference_peak << ",N," << pct(r.curve.peak_force, s.reference_peak) << "\n";
-  csv << "linear_slope," << r.curve.slope * 1e-3 << "," << ref_slope * 1e-3 << ",N/mm," << pct(r.curve.slope, ref_slope) << "\n";
-  csv << "apparent_modulus," << r.modulus << "," << s.reference_modulus << ",Pa," << pct(r.modulus, s.reference_modulus) << "\n";
+  if (ref_slope > 0)
+    csv << "linear_slope," << r.curve.slope * 1e-3 << "," << ref_slope * 1e-3 << ",N/mm," << pct(r.curve.slope, ref_slope) << "\n";
+  else
+    csv << "linear_slope," << r.curve.slope * 1e-3 << ",,N/mm,\n";
+  if (s.kind == stem::LabTest::bending)
+    csv << "apparent_modulus," << r.modulus << "," << s.reference_modulus << ",Pa," << pct(r.modulus, s.reference_modulus) << "\n";
   csv << "displacement_at_peak," << r.curve.disp_at_peak << ",,m,\n";
   csv << "fractured," << (r.fractured ? 1 : 0) << ",,-,\n";
   csv << "wall_time," << r.wall_seconds << ",,s,\n";
 }
 
-}  // namespace
+void install_signal_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
 
 int cmd_run(const RunArgs& a) {
   ScenarioReader reader(a.file);
   const std::string name = reader.string("run.name", std::string("run"));
-  stem::BendingSetup setup = read_bending_setup(reader);
+  stem::LabSetup setup = read_lab_setup(reader);
   reader.check_all_used();
   if (a.threads > 0) setup.solver.threads = a.threads;
   const std::string dir = a.out.empty() ? "out/" + name : a.out;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_signal_handlers();
   if (!a.rate_check) {
-    auto r = run_once(setup, dir, name, reader.text());
-    print_bending(setup, r, dir);
+    auto r = run_lab_once(setup, dir, name, reader.text());
+    print_lab(setup, r, dir);
     return r.interrupted ? 130 : 0;
   }
   // Quasi-static check: the same scenario at half the loading speed (and twice the ramp time,
   // so the start is just as gentle) must give a peak within 2 %.
-  auto full = run_once(setup, dir + "/speed_full", name + " v", reader.text());
-  stem::BendingSetup half = setup;
+  auto full = run_lab_once(setup, dir + "/speed_full", name + " v", reader.text());
+  stem::LabSetup half = setup;
   half.test.speed *= 0.5;
   half.test.ramp_time *= 2.0;
-  auto slow = run_once(half, dir + "/speed_half", name + " v/2", reader.text());
+  auto slow = run_lab_once(half, dir + "/speed_half", name + " v/2", reader.text());
   const double d = pct(slow.curve.peak_force, full.curve.peak_force);
   const double ds = pct(slow.curve.slope, full.curve.slope);
-  std::printf("\nrate check (%s)\n", a.file.c_str());
-  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm\n", setup.test.speed, full.curve.peak_force,
-              full.curve.disp_at_peak * 1e3, full.curve.slope * 1e-3);
-  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm\n", half.test.speed, slow.curve.peak_force,
-              slow.curve.disp_at_peak * 1e3, slow.curve.slope * 1e-3);
+  std::printf("\nrate check (%s, %s)\n", a.file.c_str(), stem::lab_test_name(setup.kind));
+  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm, %.1f s wall\n", setup.test.speed,
+              full.curve.peak_force, full.curve.disp_at_peak * 1e3, full.curve.slope * 1e-3, full.wall_seconds);
+  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm, %.1f s wall\n", half.test.speed,
+              slow.curve.peak_force, slow.curve.disp_at_peak * 1e3, slow.curve.slope * 1e-3, slow.wall_seconds);
   std::printf("  peak difference %+.2f %% (limit 2 %%), slope difference %+.2f %%: %s\n", d, ds,
               std::abs(d) < 2.0 ? "QUASI-STATIC" : "NOT quasi-static: lower test.speed");
   std::printf("outputs in %s/speed_full/ and %s/speed_half/\n", dir.c_str(), dir.c_str());
@@ -145,7 +193,7 @@ int cmd_bench(const BenchArgs& a) {
   // The fixed workload: the default stem of scenarios/bending.toml (1,666 bonded spheres)
   // with its supports and indenter, stepped a fixed number of times.
   ScenarioReader reader(a.scenario);
-  stem::BendingSetup setup = read_bending_setup(reader);
+  stem::LabSetup setup = read_lab_setup(reader);
   reader.check_all_used();
   std::vector<int> threads = a.threads;
   if (threads.empty()) {
@@ -154,15 +202,15 @@ int cmd_bench(const BenchArgs& a) {
   }
   for (int t : threads) {
     setup.solver.threads = t;
-    stem::BendingRig rig = stem::build_bending_rig(setup);
+    stem::LabRig rig = stem::build_rig(setup);
     sim::Simulation& s = *rig.sim;
     for (long k = 0; k < a.warmup; ++k) s.step();
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < a.steps; ++k) s.step();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double ns = wall / (static_cast<double>(a.steps) * s.model.size()) * 1e9;
-    std::printf("bending threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f\n",
-                t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
+    std::printf("%s threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f\n",
+                stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
                 wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9);
     std::fflush(stdout);
   }

@@ -18,7 +18,16 @@ struct MeshArgs {
   std::string diameter, length, unit = "mm", out;
   int segments = 72;
 };
+struct ValidateArgs {
+  std::string parameters;            // a parameter file replacing [material], [contact], [bond]
+  std::string scenarios = "scenarios";  // folder of the four lab-test scenarios and reference/
+  std::string out = "out/validate";
+  bool per_specimen = false;
+  bool plots = true;
+  int threads = 0;
+};
 int cmd_run(const RunArgs& a);
+int cmd_validate(const ValidateArgs& a);
 int cmd_mesh_cylinder(const MeshArgs& a);
 int cmd_bench(const BenchArgs& a);
 }  // namespace app

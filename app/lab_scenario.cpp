@@ -65,58 +65,113 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   b.damping_ratio = r.number("bond.damping_ratio", 0.0, {0, 1, false, false});
 }
 
-stem::BendingSetup read_bending_setup(ScenarioReader& r) {
-  stem::BendingSetup s;
-  r.choice("run.test", std::nullopt, {"three_point_bending"});
-  r.string("run.name", std::string("run"));
-  auto& g = s.geometry;
+static void read_loading(ScenarioReader& r, stem::LoadingSpec& t) {
+  t.speed = r.quantity("test.speed", Dim::velocity, std::nullopt, Range::positive());
+  t.ramp_time = r.quantity("test.ramp_time", Dim::time, t.ramp_time, Range::non_negative());
+  t.gap = r.quantity("test.gap", Dim::length, t.gap, Range::non_negative());
+  t.max_displacement = r.quantity("test.max_displacement", Dim::length, std::nullopt, Range::positive());
+  t.stop_drop_fraction = r.number("test.stop_drop_fraction", t.stop_drop_fraction, {0, 1, true, true});
+  t.record_interval = r.quantity("test.record_interval", Dim::time, 0.0, Range::non_negative());
+  t.snapshots = r.integer("test.snapshots", t.snapshots, 0, 10000);
+}
+
+static void read_stem_geometry(ScenarioReader& r, stem::CylinderSpec& g) {
   g.diameter = r.quantity("stem.diameter", Dim::length, g.diameter, Range::positive());
   g.length = r.quantity("stem.length", Dim::length, g.length, Range::positive());
   g.layer_pitch = r.quantity("stem.layer_pitch", Dim::length, g.layer_pitch, Range::positive());
   g.rings = r.int_list("stem.rings", g.rings, 3, 1000);
   g.particle_radius = r.quantity("stem.particle_radius", Dim::length, g.particle_radius, Range::positive());
+}
+
+static void read_dogbone(ScenarioReader& r, stem::DogboneSpec& d) {
+  d.neck_diameter = r.quantity("dogbone.neck_diameter", Dim::length, d.neck_diameter, Range::positive());
+  d.neck_length = r.quantity("dogbone.neck_length", Dim::length, d.neck_length, Range::positive());
+  d.fillet_radius = r.quantity("dogbone.fillet_radius", Dim::length, d.fillet_radius, Range::positive());
+  d.shoulder_diameter = r.quantity("dogbone.shoulder_diameter", Dim::length, d.shoulder_diameter, Range::positive());
+  d.shoulder_length = r.quantity("dogbone.shoulder_length", Dim::length, d.shoulder_length, Range::positive());
+  d.neck_rings = r.integer("dogbone.neck_rings", d.neck_rings, 1, 20);
+  d.radius_fraction = r.number("dogbone.radius_fraction", d.radius_fraction, {0, 0.5, true, false});
+  if (!(d.shoulder_diameter > d.neck_diameter))
+    r.fail("dogbone.shoulder_diameter", "", "must exceed dogbone.neck_diameter");
+}
+
+static std::shared_ptr<sim::TriangleMesh> read_mesh(ScenarioReader& r, const std::string& key,
+                                                   const std::string& unit_key) {
+  // a path relative to the scenario file's folder
+  const std::string rel = r.string(key, std::nullopt);
+  // the length unit of the file's coordinates: a unit name ("mm") or a length ("0.001 m")
+  const std::string u = r.string(unit_key, std::nullopt);
+  double unit = 0;
+  try {
+    unit = sim::unit_factor(u, Dim::length);
+  } catch (const std::invalid_argument&) {
+    try {
+      unit = sim::parse_quantity(u, Dim::length);
+    } catch (const std::invalid_argument& e) {
+      r.fail(unit_key, "\"" + u + "\"", std::string("a length unit (m, cm, mm, um) or a length: ") + e.what());
+    }
+  }
+  if (!(unit > 0)) r.fail(unit_key, "\"" + u + "\"", "must be a positive length");
+  const auto path = (std::filesystem::path(r.path()).parent_path() / rel).lexically_normal().string();
+  try {
+    return sim::load_mesh(path, unit);
+  } catch (const sim::UserError& e) {
+    r.fail(key, "\"" + rel + "\"", e.what());
+  }
+}
+
+static void read_bending(ScenarioReader& r, stem::LabSetup& s) {
+  auto& b = s.bending;
+  b.span = r.quantity("test.span", Dim::length, b.span, Range::positive());
+  b.indenter_diameter = r.quantity("test.indenter_diameter", Dim::length, b.indenter_diameter, Range::positive());
+  b.support_diameter = r.quantity("test.support_diameter", Dim::length, b.support_diameter, Range::positive());
+  if (r.has("test.indenter_mesh")) b.indenter_mesh = read_mesh(r, "test.indenter_mesh", "test.mesh_unit");
+  else if (r.has("test.mesh_unit")) r.fail("test.mesh_unit", "", "only meaningful with test.indenter_mesh");
+  if (b.span >= s.geometry.length) r.fail("test.span", "", "the span must be shorter than stem.length");
+}
+
+static void read_shear(ScenarioReader& r, stem::LabSetup& s) {
+  auto& f = s.shear;
+  f.blade_thickness = r.quantity("test.blade_thickness", Dim::length, f.blade_thickness, Range::positive());
+  f.clearance = r.quantity("test.clearance", Dim::length, f.clearance, Range::non_negative());
+  f.block_length = r.quantity("test.block_length", Dim::length, f.block_length, Range::positive());
+  if (2 * (0.5 * f.blade_thickness + f.clearance + f.block_length) > s.geometry.length)
+    r.fail("test.block_length", "", "the slot and the two support blocks must fit on the stem (stem.length)");
+}
+
+// The physical reference of each test: scenarios/reference/ (table7, targets.csv).
+static const char* const kTests[] = {"three_point_bending", "radial_compression", "axial_tension", "shear_fracture"};
+
+stem::LabSetup read_lab_setup(ScenarioReader& r) {
+  stem::LabSetup s;
+  const std::string test = r.choice("run.test", std::nullopt, {kTests[0], kTests[1], kTests[2], kTests[3]});
+  s.kind = test == kTests[0] ? stem::LabTest::bending
+         : test == kTests[1] ? stem::LabTest::compression
+         : test == kTests[2] ? stem::LabTest::tension : stem::LabTest::shear;
+  r.string("run.name", std::string("run"));
+  if (s.kind == stem::LabTest::tension) read_dogbone(r, s.dogbone);
+  else read_stem_geometry(r, s.geometry);
   read_materials(r, s.materials);
   read_bond(r, s.bond);
+  // the bond values belong to the stem packing's sphere size unless the scenario says otherwise
+  s.bond.reference_radius = r.quantity("bond.reference_particle_radius", Dim::length, stem::CylinderSpec{}.particle_radius,
+                                       Range::positive());
   read_solver(r, s.solver);
-  auto& t = s.test;
-  t.span = r.quantity("test.span", Dim::length, t.span, Range::positive());
-  t.indenter_diameter = r.quantity("test.indenter_diameter", Dim::length, t.indenter_diameter, Range::positive());
-  t.support_diameter = r.quantity("test.support_diameter", Dim::length, t.support_diameter, Range::positive());
-  t.speed = r.quantity("test.speed", Dim::velocity, t.speed, Range::positive());
-  t.ramp_time = r.quantity("test.ramp_time", Dim::time, t.ramp_time, Range::non_negative());
-  t.gap = r.quantity("test.gap", Dim::length, t.gap, Range::non_negative());
-  t.max_displacement = r.quantity("test.max_displacement", Dim::length, t.max_displacement, Range::positive());
-  t.stop_drop_fraction = r.number("test.stop_drop_fraction", t.stop_drop_fraction, {0, 1, true, true});
-  t.record_interval = r.quantity("test.record_interval", Dim::time, 0.0, Range::non_negative());
-  t.snapshots = r.integer("test.snapshots", t.snapshots, 0, 10000);
-  if (r.has("test.indenter_mesh")) {
-    // a path relative to the scenario file's folder
-    const std::string rel = r.string("test.indenter_mesh", std::nullopt);
-    // the length unit of the file's coordinates: a unit name ("mm") or a length ("0.001 m")
-    const std::string u = r.string("test.mesh_unit", std::nullopt);
-    double unit = 0;
-    try {
-      unit = sim::unit_factor(u, Dim::length);
-    } catch (const std::invalid_argument&) {
-      try {
-        unit = sim::parse_quantity(u, Dim::length);
-      } catch (const std::invalid_argument& e) {
-        r.fail("test.mesh_unit", "\"" + u + "\"", std::string("a length unit (m, cm, mm, um) or a length: ") + e.what());
-      }
-    }
-    if (!(unit > 0)) r.fail("test.mesh_unit", "\"" + u + "\"", "must be a positive length");
-    const auto path = (std::filesystem::path(r.path()).parent_path() / rel).lexically_normal().string();
-    try {
-      t.indenter_mesh = sim::load_mesh(path, unit);
-    } catch (const sim::UserError& e) {
-      r.fail("test.indenter_mesh", "\"" + rel + "\"", e.what());
-    }
-  } else if (r.has("test.mesh_unit")) {
-    r.fail("test.mesh_unit", "", "only meaningful with test.indenter_mesh");
+  read_loading(r, s.test);
+  switch (s.kind) {
+    case stem::LabTest::bending: read_bending(r, s); break;
+    case stem::LabTest::shear: read_shear(r, s); break;
+    case stem::LabTest::tension:
+      s.tension.grip_length = r.quantity("test.grip_length", Dim::length, s.tension.grip_length, Range::positive());
+      if (s.tension.grip_length >= s.dogbone.shoulder_length)
+        r.fail("test.grip_length", "", "must be shorter than dogbone.shoulder_length");
+      break;
+    case stem::LabTest::compression: break;
   }
-  s.reference_peak = r.quantity("reference.peak_force", Dim::force, s.reference_peak, Range::positive());
-  s.reference_modulus = r.quantity("reference.elastic_modulus", Dim::pressure, s.reference_modulus, Range::positive());
-  if (t.span >= g.length) r.fail("test.span", "", "the span must be shorter than stem.length");
+  s.reference_peak = r.quantity("reference.peak_force", Dim::force, std::nullopt, Range::positive());
+  s.reference_peak_sd = r.quantity("reference.peak_force_sd", Dim::force, 0.0, Range::non_negative());
+  if (s.kind == stem::LabTest::bending)
+    s.reference_modulus = r.quantity("reference.elastic_modulus", Dim::pressure, std::nullopt, Range::positive());
   return s;
 }
 

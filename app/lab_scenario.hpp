@@ -1,8 +1,9 @@
 #pragma once
 // From scenario keys to the setup of a lab test (docs/scenario.md lists every key).
 #include "app/scenario_reader.hpp"
-#include "stem/bending_test.hpp"
+#include "stem/lab_test.hpp"
 
 namespace app {
-stem::BendingSetup read_bending_setup(ScenarioReader& r);
+// Any of the four lab tests, chosen by run.test.
+stem::LabSetup read_lab_setup(ScenarioReader& r);
 }

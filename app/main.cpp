@@ -1,5 +1,6 @@
 // stemcut: the command-line program. Subcommands in the spirit of git:
 //   stemcut run FILE [--out DIR] [--rate-check]   run a scenario (a lab test)
+//   stemcut validate [--parameters FILE] [--per-specimen]   the four lab tests vs the rig
 //   stemcut bench [--steps N]                       engine speed, ns per particle-step
 //   stemcut mesh cylinder --diameter D --length L --out FILE   a rod mesh for fixtures
 #include <CLI/CLI.hpp>
@@ -22,6 +23,15 @@ int main(int argc, char** argv) {
   c_run->add_flag("--rate-check", run.rate_check,
                   "run twice, at the scenario's speed and at half of it, and check the peak moves by < 2 %");
   c_run->add_option("--threads", run.threads, "threads (default: the scenario's, else all cores)");
+  app::ValidateArgs val;
+  auto* c_val = cli.add_subcommand("validate", "run bending, compression, tension and shear with one parameter set; "
+                                                "table and plots against the physical specimens");
+  c_val->add_option("--parameters", val.parameters, "TOML file whose [material], [contact], [bond] replace the scenarios'");
+  c_val->add_flag("--per-specimen", val.per_specimen, "also run every physical specimen of table7 with its own diameter");
+  c_val->add_option("--out", val.out, "output folder (default: out/validate)");
+  c_val->add_option("--scenarios", val.scenarios, "folder with bending/compression/tension/shear.toml and reference/");
+  c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
+  c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
   app::BenchArgs bench;
   auto* c_bench = cli.add_subcommand("bench", "fixed bonded bending workload; prints ns per particle-step");
   c_bench->add_option("--steps", bench.steps, "timed steps per configuration")->check(CLI::PositiveNumber);
@@ -40,6 +50,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
+    if (*c_val) return app::cmd_validate(val);
     if (*c_bench) return app::cmd_bench(bench);
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
   } catch (const sim::UserError& e) {

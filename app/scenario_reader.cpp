@@ -22,8 +22,41 @@ ScenarioReader::ScenarioReader(const std::string& path) : path_(path) {
   }
 }
 
+const std::string& ScenarioReader::source_of(const std::string& key) const {
+  for (const auto& [table, file] : overlaid_)
+    if (key == table || key.rfind(table + ".", 0) == 0) return file;
+  return path_;
+}
+
+void ScenarioReader::overlay(const std::string& path, const std::vector<std::string>& allowed) {
+  std::ifstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot open the parameter file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  toml::table params;
+  try {
+    params = toml::parse(ss.str(), path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
+    throw sim::UserError(m.str());
+  }
+  for (const auto& [k, v] : params) {
+    const std::string key(k.str());
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("[" + a + "]");
+    if (!ok || !v.is_table())
+      throw sim::UserError(path + ": table '" + key + "': a parameter file holds only the tables " + list);
+    root_.insert_or_assign(key, *v.as_table());
+    overlaid_.emplace_back(key, path);
+  }
+  text_ += "\n# ---- parameters from " + path + " (they replace the tables above of the same name)\n" + ss.str();
+}
+
 void ScenarioReader::fail(const std::string& key, const std::string& value, const std::string& why) const {
-  throw sim::UserError(path_ + ": key '" + key + "'" + (value.empty() ? "" : " = " + value) + ": " + why);
+  throw sim::UserError(source_of(key) + ": key '" + key + "'" + (value.empty() ? "" : " = " + value) + ": " + why);
 }
 
 toml::node_view<const toml::node> ScenarioReader::node(const std::string& key) const {

@@ -38,6 +38,10 @@ class ScenarioReader {
   std::vector<int> int_list(const std::string& key, std::optional<std::vector<int>> def, int lo, int hi);
   sim::Vec3 vector3(const std::string& key, sim::Dim dim, std::optional<sim::Vec3> def);
   void check_all_used() const;
+  // Replaces whole top-level tables of the scenario with those of a parameter file (e.g.
+  // [bond], [contact], [material]); `allowed` lists the tables it may hold. Errors about
+  // those keys then name the parameter file.
+  void overlay(const std::string& path, const std::vector<std::string>& allowed);
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
 
  private:
@@ -47,7 +51,9 @@ class ScenarioReader {
   toml::node_view<const toml::node> lookup(const std::string& key, bool has_default);
   double to_si(const std::string& key, const toml::node& n, sim::Dim dim) const;
   void check_range(const std::string& key, const std::string& shown, double v, sim::Dim dim, Range r) const;
+  const std::string& source_of(const std::string& key) const;
   std::string path_, text_;
+  std::vector<std::pair<std::string, std::string>> overlaid_;  // table, file
   toml::table root_;
   std::set<std::string> used_;
 };

@@ -16,6 +16,41 @@ int Simulation::add_wall(Wall w) {
   return static_cast<int>(walls.size()) - 1;
 }
 
+int Simulation::add_clamp(Clamp c) {
+  if (c.motion.angular.squaredNorm() > 0) throw UserError("clamp '" + c.name + "': only translation is supported");
+  if (c.particles.empty()) throw UserError("clamp '" + c.name + "' holds no particle");
+  for (int p : c.particles) {
+    if (p < 0 || p >= model.size()) throw UserError("clamp '" + c.name + "': particle index out of range");
+    model.fix(p);
+  }
+  clamps.push_back(std::move(c));
+  return static_cast<int>(clamps.size()) - 1;
+}
+
+// The clamped particles move at the clamp's mid-step velocity (the drift then uses it).
+void Simulation::drive_clamps() {
+  for (auto& c : clamps) {
+    c.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
+    c.displacement += c.velocity * dt;
+    for (int p : c.particles) {
+      state.v[p] = c.velocity;
+      state.w[p].setZero();
+    }
+  }
+}
+
+// Load cell: the force on the clamped particles less their own weight and external loads.
+void Simulation::read_clamps() {
+  for (auto& c : clamps) {
+    Vec3 sum = Vec3::Zero();
+    for (int p : c.particles) {
+      sum += state.f[p] - model.mass[p] * settings.gravity;
+      if (!external_force.empty()) sum -= external_force[p];
+    }
+    c.force = sum;
+  }
+}
+
 TimeStepReport Simulation::stable_time_step() const {
   TimeStepReport r;
   r.rayleigh = r.bond_translation = r.bond_rotation = 1e300;
@@ -84,6 +119,7 @@ TimeStepReport Simulation::prepare() {
   pair_contacts();
   wall_contacts();
   gather_and_kick(false);  // bonds start stress-free: zero
+  read_clamps();
   return r;
 }
 
@@ -279,7 +315,7 @@ void Simulation::gather_and_kick(bool kick) {
         if (bond_model.j[k] == p) { f += bonds.force_j[k]; t += bonds.torque_j[k]; }
         else { f -= bonds.force_j[k]; t += bonds.torque_i[k]; }
       }
-    if (kick && a > 0) {
+    if (kick && a > 0 && model.inv_mass[p] > 0) {  // (clamped particles: no damping)
       // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall
       // 2004, eq. 1); it removes kinetic energy without touching the static equilibrium.
       for (int d = 0; d < 3; ++d) {
@@ -322,6 +358,7 @@ void Simulation::check_blow_up(bool displaced) {
 void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
+  drive_clamps();
   // Stage 1: first half kick and drift (velocity Verlet); the forces, once used, restart
   // from gravity and the external loads; and how far the spheres moved since the last build.
   const double d2max = parallel_max(n, [&](long p) {
@@ -346,6 +383,7 @@ void Simulation::step() {
   total_breaks += static_cast<std::int64_t>(new_breaks.size());
   // Stage 4: gather, damping, second half kick.
   gather_and_kick(true);
+  read_clamps();
   ++step_count;
   time += dt;
   if (step_count % settings.check_interval == 0) check_blow_up();

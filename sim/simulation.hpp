@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/bonds.hpp"
+#include "sim/clamp.hpp"
 #include "sim/material.hpp"
 #include "sim/neighbor_grid.hpp"
 #include "sim/particles.hpp"
@@ -39,6 +40,7 @@ class Simulation {
   BondModel bond_model;
   BondState bonds;
   std::vector<Wall> walls;
+  std::vector<Clamp> clamps;
   SolverSettings settings;
 
   std::int64_t step_count = 0;
@@ -54,6 +56,8 @@ class Simulation {
   // gather per particle with damping and the second kick.
   void step();
   int add_wall(Wall w);
+  // Holds the clamp's particles (ParticleModel::fix) and drives them; call before prepare().
+  int add_clamp(Clamp c);
   double kinetic_energy() const;
   int contact_count() const;  // particle-particle pairs in contact now
 
@@ -62,6 +66,8 @@ class Simulation {
 
  private:
   void move_walls();
+  void drive_clamps();
+  void read_clamps();
   void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();

@@ -158,6 +158,15 @@ std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, 
   return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "rectangle");
 }
 
+std::shared_ptr<TriangleMesh> make_box_mesh(const Vec3& h) {
+  if (!(h.minCoeff() > 0)) throw UserError("box mesh needs positive half extents");
+  std::vector<Vec3> v;
+  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
+  std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "box");
+}
+
 }  // namespace sim
 
 namespace sim {

@@ -66,6 +66,9 @@ std::shared_ptr<TriangleMesh> make_rectangle_mesh(double sx, double sy, int nx, 
 namespace sim {
 // A closed cylinder about the local y axis, centred at the origin: `segments` facets round,
 // with flat end caps (a rod for fixtures, or a test body). Outward-facing triangles.
+// A closed box centred at the origin with the given half extents (m), 12 triangles, outward winding.
+std::shared_ptr<TriangleMesh> make_box_mesh(const Vec3& half_extents);
+
 std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, int segments);
 // Writes the mesh as Wavefront OBJ, coordinates divided by `length_unit` (1e-3: millimetres).
 void write_obj(const TriangleMesh& mesh, const std::string& path, double length_unit,

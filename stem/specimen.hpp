@@ -19,6 +19,12 @@ struct BondSpec {
   double disk = 0;                  // m (absolute) or - (scale)
   double contact_radius_factor = 1.6;  // bond if distance < factor (r_i + r_j)
   double damping_ratio = 0;         // viscous bond damping zeta (sim::BondModel::set_damping)
+  // The particle radius these values belong to (m; 0 = the packing's own). A packing of
+  // spheres of radius r gets k_n, k_s x (reference_radius / r) and an absolute disk radius
+  // x (r / reference_radius), strengths unchanged: a geometrically similar bonded lattice
+  // then has the same elastic moduli and strengths (docs/parameters.md, "Finer packings").
+  double reference_radius = 0;
+  BondSpec scaled_to(double particle_radius) const;
   double disk_radius(double ri, double rj) const {
     return reading == DiskReading::absolute_radius ? disk : disk * std::min(ri, rj);
   }
@@ -43,12 +49,25 @@ struct SpecimenInfo {
   // sum over bonds of A L^2 (k_n n_x^4 + k_s n_x^2 (1 - n_x^2)) / V (docs/parameters.md).
   // An upper bound: the real lattice relaxes below it (non-affine motion).
   double affine_axial_modulus = 0;
+  // the bond parameters as built (after BondSpec::scaled_to)
+  double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
+  double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
 };
 
 // The affine estimate above for any bond set (V: the volume the bonds span, m^3).
 double affine_axial_modulus(const sim::BondModel& bonds, const sim::ParticleState& s, double volume);
+// The same over the bonds with both ends in the slab x_lo <= x <= x_hi of a prism of the given
+// cross-section (m^2).
+double affine_axial_modulus_in(const sim::BondModel& bonds, const sim::ParticleState& s, double x_lo, double x_hi,
+                               double section_area);
 
-// Adds the stem (material 0 = stem, 1 = steel) to an empty simulation.
+// Adds a packed specimen (material 0 = stem, 1 = steel) to an empty simulation. `bulk_volume`
+// (m^3) is the solid's volume, for the sphere density; `section_area` (m^2), if positive, gives
+// the affine axial modulus estimate over the bonds' axial span.
+SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double bulk_volume, double section_area,
+                            const MaterialSpec& mat, const BondSpec& bond);
+
+// The stem cylinder (pack_cylinder) as above.
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond);
 

@@ -11,11 +11,11 @@
 
 TEST_CASE("Momentum balance: internal forces cancel, before and after bonds break", "[balance]") {
   app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
-  auto setup = app::read_bending_setup(r);
+  auto setup = app::read_lab_setup(r);
   setup.test.speed = 2.0;  // fast: we want breaks and contacts, not a quasi-static curve
   setup.test.ramp_time = 0.2e-3;
   setup.solver.local_damping = 0;  // local damping is an external force by design: off here
-  auto rig = stem::build_bending_rig(setup);
+  auto rig = stem::build_rig(setup);
   auto& s = *rig.sim;
   double mass = 0;
   for (double m : s.model.mass) mass += m;
@@ -34,7 +34,7 @@ TEST_CASE("Momentum balance: internal forces cancel, before and after bonds brea
     for (const auto& w : s.walls) external -= w.force;
     for (const auto& f : s.state.f) total += f;
     impulse += external * s.dt;
-    peak = std::max(peak, s.walls[rig.indenter].force.z());
+    peak = std::max(peak, s.walls[rig.load_wall].force.z());
     worst_force_gap = std::max(worst_force_gap, (total - external).norm());
     max_contacts = std::max(max_contacts, s.contact_count());
   }

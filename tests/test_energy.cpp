@@ -73,13 +73,13 @@ TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[e
   // both threads
   auto run = [](int threads) {
     app::ScenarioReader r("scenarios/bending.toml");
-    auto setup = app::read_bending_setup(r);
+    auto setup = app::read_lab_setup(r);
     setup.solver.threads = threads;
     setup.test.speed = 2.0;  // reach the stem within the run
     setup.test.ramp_time = 0;
-    auto rig = stem::build_bending_rig(setup);
+    auto rig = stem::build_rig(setup);
     for (int k = 0; k < 1500; ++k) rig.sim->step();
-    return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.indenter].force);
+    return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.load_wall].force);
   };
   const auto a = run(1), b = run(1), c = run(2);
   REQUIRE(a.second.z() > 0);  // the indenter is pressing on the stem

@@ -29,7 +29,7 @@ std::string variant(const std::string& find, const std::string& replace, const s
 std::string load_error(const std::string& path) {
   try {
     app::ScenarioReader r(path);
-    app::read_bending_setup(r);
+    app::read_lab_setup(r);
     r.check_all_used();
   } catch (const sim::UserError& e) {
     return e.what();

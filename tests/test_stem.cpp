@@ -37,7 +37,7 @@ TEST_CASE("Stem packing: counts, bounds and tissues", "[stem]") {
 }
 
 TEST_CASE("Stem bonds: count equals an independent brute-force count, every sphere bonded", "[stem]") {
-  stem::BendingSetup setup;
+  stem::LabSetup setup;
   setup.bond = {1e13, 4e12, 2e8, 1.5e8, stem::DiskReading::absolute_radius, 0.5e-3, 1.6};
   sim::Simulation s;
   const auto info = stem::build_cylinder_specimen(s, setup.geometry, setup.materials, setup.bond);
@@ -59,10 +59,10 @@ TEST_CASE("Stem bonds: count equals an independent brute-force count, every sphe
 
 TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
   app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
-  auto setup = app::read_bending_setup(r);
+  auto setup = app::read_lab_setup(r);
   r.check_all_used();
   stem::RunOptions opt;
-  const auto res = stem::run_bending(setup, opt);
+  const auto res = stem::run_lab(setup, opt);
   INFO("peak " << res.curve.peak_force << " N at " << res.curve.disp_at_peak * 1e3 << " mm, breaks " << res.breaks);
   CHECK(res.fractured);
   CHECK(res.breaks > 10);
@@ -73,13 +73,13 @@ TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
 
 TEST_CASE("Bending with a mesh indenter (FCL) gives the analytic rod's curve", "[stem][bending][mesh]") {
   app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
-  auto setup = app::read_bending_setup(r);
+  auto setup = app::read_lab_setup(r);
   stem::RunOptions opt;
-  const auto rod = stem::run_bending(setup, opt);
+  const auto rod = stem::run_lab(setup, opt);
   // 71 facets: no vertex row at the bottom, so the stem meets flat facets, not the one edge
   // that lies exactly on the analytic cylinder
-  setup.test.indenter_mesh = sim::make_cylinder_mesh(0.5 * setup.test.indenter_diameter, 12e-3, 71);
-  const auto mesh = stem::run_bending(setup, opt);
+  setup.bending.indenter_mesh = sim::make_cylinder_mesh(0.5 * setup.bending.indenter_diameter, 12e-3, 71);
+  const auto mesh = stem::run_lab(setup, opt);
   INFO("rod: peak " << rod.curve.peak_force << " N, slope " << rod.curve.slope << " N/m; mesh: peak "
                     << mesh.curve.peak_force << " N, slope " << mesh.curve.slope << " N/m");
   CHECK(mesh.fractured);
@@ -99,7 +99,7 @@ TEST_CASE("Scenario: a missing indenter mesh names the file, the key and the val
   std::string msg;
   try {
     app::ScenarioReader rr(path);
-    app::read_bending_setup(rr);
+    app::read_lab_setup(rr);
   } catch (const sim::UserError& e) {
     msg = e.what();
   }

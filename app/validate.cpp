@@ -1,0 +1,196 @@
+// stemcut validate: the four lab tests with one parameter set, against the physical specimens
+// (docs/validation.md).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/lab_run.hpp"
+#include "app/lab_scenario.hpp"
+#include "app/physical_tests.hpp"
+
+#ifndef STEMCUT_SOURCE_DIR
+#define STEMCUT_SOURCE_DIR "."
+#endif
+
+namespace app {
+
+namespace {
+
+double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
+
+struct SpecimenRun {
+  int number = 0;
+  double diameter = 0, physical = 0;  // m, N
+  stem::LabResult result;
+};
+
+struct TestRow {
+  std::string scenario, name;
+  stem::LabSetup setup;
+  Stats physical;               // N
+  stem::LabResult nominal;
+  std::vector<SpecimenRun> specimens;
+};
+
+// The physical peaks of one test over table7's specimens, and each one's governing diameter.
+std::vector<std::pair<double, double>> table7_column(stem::LabTest t, const std::vector<PhysicalSpecimen>& rows) {
+  std::vector<std::pair<double, double>> v;
+  for (const auto& r : rows) {
+    if (t == stem::LabTest::compression) v.emplace_back(r.compression_diameter, r.compression_force);
+    if (t == stem::LabTest::tension) v.emplace_back(r.tension_neck_diameter, r.tension_force);
+    if (t == stem::LabTest::shear) v.emplace_back(r.shear_diameter, r.shear_force);
+  }
+  return v;
+}
+
+std::string fmt(double v, int prec = 2) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+}  // namespace
+
+int cmd_validate(const ValidateArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::string> files = {"bending.toml", "compression.toml", "tension.toml", "shear.toml"};
+  const auto rows7 = read_table7(a.scenarios + "/reference/table7_physical_tests.csv");
+  std::vector<TestRow> tests;
+  // Read and check every scenario before the first run: a typo must not cost minutes.
+  for (const auto& f : files) {
+    TestRow t;
+    t.scenario = a.scenarios + "/" + f;
+    ScenarioReader r(t.scenario);
+    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material"});
+    t.name = r.string("run.name", std::string("run"));
+    t.setup = read_lab_setup(r);
+    r.check_all_used();
+    if (a.threads > 0) t.setup.solver.threads = a.threads;
+    const auto col = table7_column(t.setup.kind, rows7);
+    if (col.empty()) {
+      t.physical = {t.setup.reference_peak, t.setup.reference_peak_sd, 0};  // bending: the paper's mean only
+    } else {
+      std::vector<double> f7;
+      for (auto& [d, fp] : col) f7.push_back(fp);
+      t.physical = stats(f7);
+    }
+    tests.push_back(std::move(t));
+  }
+  std::filesystem::create_directories(a.out);
+  for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv"})
+    std::filesystem::remove(std::filesystem::path(a.out) / stale);
+  install_signal_handlers();
+  for (auto& t : tests) {
+    ScenarioReader r(t.scenario);  // the text, for the run file's provenance
+    std::string text = r.text();
+    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material"}), text = r.text();
+    t.nominal = run_lab_once(t.setup, a.out + "/" + t.name + "/nominal", t.name, text);
+    print_lab(t.setup, t.nominal, a.out + "/" + t.name + "/nominal");
+    if (t.nominal.interrupted) return 130;
+    if (!a.per_specimen) continue;
+    for (const auto& [d, fp] : table7_column(t.setup.kind, rows7)) {
+      SpecimenRun sr;
+      sr.number = static_cast<int>(t.specimens.size()) + 1;
+      sr.diameter = d;
+      sr.physical = fp;
+      stem::LabSetup s = t.setup;
+      if (s.kind == stem::LabTest::tension) s.dogbone.neck_diameter = d;
+      else s.geometry.diameter = d;
+      char dir[32];
+      std::snprintf(dir, sizeof dir, "/specimen_%02d", sr.number);
+      sr.result = run_lab_once(s, a.out + "/" + t.name + dir, t.name + dir, text);
+      if (sr.result.interrupted) return 130;
+      t.specimens.push_back(std::move(sr));
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // The tables.
+  std::ofstream csv(a.out + "/validation.csv");
+  csv << "test,physical_mean_N,physical_sd_N,simulated_N,error_pct,simulated_slope_N_per_mm,physical_slope_N_per_mm,"
+         "slope_error_pct,displacement_at_peak_mm,fractured,wall_s,run_dir\n";
+  std::ostringstream md;
+  md << "# stemcut validation: the four lab tests with one parameter set\n\n"
+     << "Parameters: " << (a.parameters.empty() ? "each scenario's own (" + a.scenarios + "/*.toml)" : a.parameters)
+     << ". Bond disk reading: "
+     << (tests[0].setup.bond.reading == stem::DiskReading::absolute_radius ? "absolute radius" : "scale x smaller particle radius")
+     << ". Physical values: table7 of Cao et al. 2024 (10 specimens; sample sd), bending from the paper's text "
+        "(mean only).\n\n"
+     << "| test | physical peak (N) | simulated peak (N) | error | simulated slope (N/mm) | slope error | "
+        "displacement at peak (mm) | fractured | wall (s) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : tests) {
+    const auto& r = t.nominal;
+    const double ref_slope = reference_slope(t.setup);
+    const double slope_err = ref_slope > 0 ? pct(r.curve.slope, ref_slope) : NAN;
+    const std::string phys = fmt(t.physical.mean) + (t.physical.sd > 0 ? " +- " + fmt(t.physical.sd) : " (sd n/a)");
+    md << "| " << stem::lab_test_name(t.setup.kind) << " | " << phys << " | " << fmt(r.curve.peak_force) << " | "
+       << fmt(pct(r.curve.peak_force, t.physical.mean), 1) << " % | " << fmt(r.curve.slope * 1e-3) << " | "
+       << (ref_slope > 0 ? fmt(slope_err, 1) + " %" : "n/a (physical slope not published)") << " | "
+       << fmt(r.curve.disp_at_peak * 1e3, 3) << " | " << (r.fractured ? "yes" : "no") << " | " << fmt(r.wall_seconds, 1)
+       << " |\n";
+    csv << stem::lab_test_name(t.setup.kind) << "," << t.physical.mean << "," << t.physical.sd << "," << r.curve.peak_force
+        << "," << pct(r.curve.peak_force, t.physical.mean) << "," << r.curve.slope * 1e-3 << ","
+        << (ref_slope > 0 ? std::to_string(ref_slope * 1e-3) : "") << "," << (ref_slope > 0 ? std::to_string(slope_err) : "")
+        << "," << r.curve.disp_at_peak * 1e3 << "," << (r.fractured ? 1 : 0) << "," << r.wall_seconds << ","
+        << t.name << "/nominal\n";
+  }
+  if (a.per_specimen) {
+    std::ofstream sp(a.out + "/specimens.csv"), dist(a.out + "/distribution.csv");
+    sp << "test,specimen,diameter_mm,physical_force_N,simulated_force_N,fractured,run_dir\n";
+    dist << "test,n,physical_mean_N,physical_sd_N,simulated_mean_N,simulated_sd_N,r_physical_diameter,"
+            "r_simulated_diameter,r_physical_diameter2,r_simulated_diameter2\n";
+    md << "\n## Specimen by specimen (each physical specimen's own measured diameter)\n\n"
+       << "Diameter: the stem's (compression, shear) or the neck's (tension). r: Pearson correlation of the "
+          "peak force with the diameter and with its square.\n\n"
+       << "| test | n | physical mean +- sd (N) | simulated mean +- sd (N) | r(D, F) physical | r(D, F) simulated | "
+          "r(D^2, F) physical | r(D^2, F) simulated |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& t : tests) {
+      if (t.specimens.empty()) continue;
+      std::vector<double> d, d2, fp, fs;
+      for (const auto& s : t.specimens) {
+        d.push_back(s.diameter);
+        d2.push_back(s.diameter * s.diameter);
+        fp.push_back(s.physical);
+        fs.push_back(s.result.curve.peak_force);
+        char dir[32];
+        std::snprintf(dir, sizeof dir, "specimen_%02d", s.number);
+        sp << stem::lab_test_name(t.setup.kind) << "," << s.number << "," << s.diameter * 1e3 << "," << s.physical << ","
+           << s.result.curve.peak_force << "," << (s.result.fractured ? 1 : 0) << "," << t.name << "/" << dir << "\n";
+      }
+      const Stats P = stats(fp), S = stats(fs);
+      const double rp = correlation(d, fp), rs = correlation(d, fs), rp2 = correlation(d2, fp), rs2 = correlation(d2, fs);
+      md << "| " << stem::lab_test_name(t.setup.kind) << " | " << P.n << " | " << fmt(P.mean) << " +- " << fmt(P.sd)
+         << " | " << fmt(S.mean) << " +- " << fmt(S.sd) << " | " << fmt(rp, 3) << " | " << fmt(rs, 3) << " | "
+         << fmt(rp2, 3) << " | " << fmt(rs2, 3) << " |\n";
+      dist << stem::lab_test_name(t.setup.kind) << "," << P.n << "," << P.mean << "," << P.sd << "," << S.mean << ","
+           << S.sd << "," << rp << "," << rs << "," << rp2 << "," << rs2 << "\n";
+    }
+    md << "\nBending has no per-specimen data in the study (its specimens' diameters are not published); it runs "
+          "on the nominal stem only.\n";
+  }
+  md << "\nTotal wall time: " << fmt(wall, 1) << " s. Plots: ";
+  for (const auto& t : tests) md << "[" << t.name << "](" << t.name << ".png) ";
+  md << "\n";
+  std::ofstream(a.out + "/validation.md") << md.str();
+  csv.close();
+  std::printf("\n%s", md.str().c_str());
+  std::printf("\nwrote %s/validation.md, validation.csv%s\n", a.out.c_str(),
+              a.per_specimen ? ", specimens.csv, distribution.csv" : "");
+  std::fflush(stdout);
+  if (!a.plots) return 0;
+  const std::string cmd = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_validation.py\" \"" + a.out + "\"";
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "stemcut: error: the plots were not drawn (%s failed); the tables above are complete\n",
+                 cmd.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,12 @@
+#pragma once
+// Axial tension (physics.md, "The five physical tests"): the dog-bone (stem/dogbone.hpp) with
+// the outer `grip_length` of each shoulder held by a grip; the right grip is pulled along +x
+// (the load cell), the left one holds. The grips clamp the particles (sim::Clamp), as wedge
+// grips clamp the stepped ends.
+#include "stem/lab_test.hpp"
+
+namespace stem {
+
+LabRig build_tension_rig(const LabSetup& setup);
+
+}  // namespace stem
