@@ -20,7 +20,8 @@ struct MeshArgs {
 };
 struct ValidateArgs {
   std::string parameters;            // a parameter file replacing [material], [contact], [bond]
-  std::string scenarios = "scenarios";  // folder of the four lab-test scenarios and reference/
+  std::string scenarios = "scenarios";  // folder of the four lab-test scenarios
+  std::string reference;             // table7 CSV; default <scenarios>/reference/table7_physical_tests.csv
   std::string out = "out/validate";
   bool per_specimen = false;
   bool plots = true;

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   c_val->add_option("--parameters", val.parameters, "TOML file whose [material], [contact], [bond] replace the scenarios'");
   c_val->add_flag("--per-specimen", val.per_specimen, "also run every physical specimen of table7 with its own diameter");
   c_val->add_option("--out", val.out, "output folder (default: out/validate)");
-  c_val->add_option("--scenarios", val.scenarios, "folder with bending/compression/tension/shear.toml and reference/");
+  c_val->add_option("--scenarios", val.scenarios, "folder with bending/compression/tension/shear.toml (default: scenarios)");
+  c_val->add_option("--reference", val.reference, "physical specimens (default: <scenarios>/reference/table7_physical_tests.csv)");
   c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
   c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
   app::BenchArgs bench;

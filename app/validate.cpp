@@ -60,7 +60,7 @@ std::string fmt(double v, int prec = 2) {
 int cmd_validate(const ValidateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<std::string> files = {"bending.toml", "compression.toml", "tension.toml", "shear.toml"};
-  const auto rows7 = read_table7(a.scenarios + "/reference/table7_physical_tests.csv");
+  const auto rows7 = read_table7(a.reference.empty() ? a.scenarios + "/reference/table7_physical_tests.csv" : a.reference);
   std::vector<TestRow> tests;
   // Read and check every scenario before the first run: a typo must not cost minutes.
   for (const auto& f : files) {

@@ -8,7 +8,7 @@ catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The command line end to end: a reduced run, its files read back by independent readers.
 set(TINY_OUT ${PROJECT_BINARY_DIR}/test_out/tiny_bending)
 add_test(NAME cli.run_tiny_bending
-  COMMAND ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/tiny_bending.toml --out ${TINY_OUT}
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/bending.toml --out ${TINY_OUT}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_tiny_bending PROPERTIES FIXTURES_SETUP tiny_run
   PASS_REGULAR_EXPRESSION "peak force.*fractured: yes")
@@ -24,4 +24,23 @@ add_test(NAME cli.bad_unit_is_one_clear_error
 add_test(NAME cli.missing_scenario_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "no_such.toml: cannot open"
           ${PROJECT_BINARY_DIR}/stemcut run no_such.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# stemcut validate end to end on the reduced scenarios, every physical specimen included, plots too.
+set(VAL_OUT ${PROJECT_BINARY_DIR}/test_out/validate)
+add_test(NAME cli.validate_reduced_per_specimen
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut validate --scenarios scenarios/tests/reduced
+          --reference scenarios/reference/table7_physical_tests.csv --per-specimen --threads 1 --out ${VAL_OUT}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.validate_reduced_per_specimen PROPERTIES FIXTURES_SETUP validate_run
+  PASS_REGULAR_EXPRESSION "Specimen by specimen.*wrote")
+add_test(NAME output.validate_tables_and_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_validate.py ${VAL_OUT})
+set_tests_properties(output.validate_tables_and_plots PROPERTIES FIXTURES_REQUIRED validate_run)
+add_test(NAME cli.parameter_file_with_other_tables_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_parameters.toml: table 'test': a parameter file holds only the tables \\[bond\\]"
+          ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameters.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.bad_value_in_parameter_file_names_that_file
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_parameter_value.toml: key 'bond.normal_stiffness'"
+          ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameter_value.toml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

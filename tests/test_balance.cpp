@@ -10,7 +10,7 @@
 #include "stem/bending_test.hpp"
 
 TEST_CASE("Momentum balance: internal forces cancel, before and after bonds break", "[balance]") {
-  app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
+  app::ScenarioReader r("scenarios/tests/reduced/bending.toml");
   auto setup = app::read_lab_setup(r);
   setup.test.speed = 2.0;  // fast: we want breaks and contacts, not a quasi-static curve
   setup.test.ramp_time = 0.2e-3;

@@ -10,7 +10,7 @@
 namespace {
 
 stem::LabSetup tiny(const std::string& name) {
-  app::ScenarioReader r("scenarios/tests/tiny_" + name + ".toml");
+  app::ScenarioReader r("scenarios/tests/reduced/" + name + ".toml");
   auto s = app::read_lab_setup(r);
   r.check_all_used();
   s.solver.threads = 1;

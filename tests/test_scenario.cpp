@@ -50,7 +50,7 @@ TEST_CASE("Units: quantities parse with their unit, and wrong units are refused"
 }
 
 TEST_CASE("Scenario: the shipped scenarios load cleanly", "[input]") {
-  for (const char* f : {"scenarios/bending.toml", "scenarios/bending_study_params.toml", "scenarios/tests/tiny_bending.toml"}) {
+  for (const char* f : {"scenarios/bending.toml", "scenarios/bending_study_params.toml", "scenarios/tests/reduced/bending.toml"}) {
     INFO(f);
     CHECK(load_error(f).empty());
   }

@@ -58,7 +58,7 @@ TEST_CASE("Stem bonds: count equals an independent brute-force count, every sphe
 }
 
 TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
-  app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
+  app::ScenarioReader r("scenarios/tests/reduced/bending.toml");
   auto setup = app::read_lab_setup(r);
   r.check_all_used();
   stem::RunOptions opt;
@@ -72,7 +72,7 @@ TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
 }
 
 TEST_CASE("Bending with a mesh indenter (FCL) gives the analytic rod's curve", "[stem][bending][mesh]") {
-  app::ScenarioReader r("scenarios/tests/tiny_bending.toml");
+  app::ScenarioReader r("scenarios/tests/reduced/bending.toml");
   auto setup = app::read_lab_setup(r);
   stem::RunOptions opt;
   const auto rod = stem::run_lab(setup, opt);
