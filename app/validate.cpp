@@ -100,8 +100,22 @@ int cmd_validate(const ValidateArgs& a) {
       sr.diameter = d;
       sr.physical = fp;
       stem::LabSetup s = t.setup;
-      if (s.kind == stem::LabTest::tension) s.dogbone.neck_diameter = d;
-      else s.geometry.diameter = d;
+      if (s.kind == stem::LabTest::tension) {
+        s.dogbone.neck_diameter = d;  // the neck's lattice pitch follows it (DogboneSpec::pitch)
+      } else {
+        // The packing scales with the diameter (a geometrically similar lattice; the bond
+        // values follow through bond.reference_particle_radius): the same material in every
+        // specimen, only its size differs.
+        // The layer count is whole, so the axial pitch follows only as closely as it can; the
+        // sphere radius keeps its ratio to whichever of the two is smaller (no overlap).
+        auto& g = s.geometry;
+        const double k = d / g.diameter;
+        const double t0 = g.length / std::max(1L, std::lround(g.length / g.layer_pitch));
+        g.layer_pitch *= k;
+        const double t = g.length / std::max(1L, std::lround(g.length / g.layer_pitch));
+        g.diameter = d;
+        g.particle_radius *= std::min(k, t / t0);
+      }
       char dir[32];
       std::snprintf(dir, sizeof dir, "/specimen_%02d", sr.number);
       sr.result = run_lab_once(s, a.out + "/" + t.name + dir, t.name + dir, text);
