@@ -26,7 +26,9 @@ double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
 struct SpecimenRun {
   int number = 0;
   double diameter = 0, physical = 0;  // m, N
+  double force_scale = 1;             // simulated force x this = the force of the real specimen
   stem::LabResult result;
+  double peak() const { return force_scale * result.curve.peak_force; }
 };
 
 struct TestRow {
@@ -101,20 +103,31 @@ int cmd_validate(const ValidateArgs& a) {
       sr.physical = fp;
       stem::LabSetup s = t.setup;
       if (s.kind == stem::LabTest::tension) {
-        s.dogbone.neck_diameter = d;  // the neck's lattice pitch follows it (DogboneSpec::pitch)
+        // The whole dog-bone scales with its neck (fillet, shoulders, grips; the lattice pitch
+        // follows the neck by construction): the lattice is exactly similar, so its steps at
+        // the fillets, where it breaks, sit at the same place in every specimen.
+        auto& g = s.dogbone;
+        const double k = d / g.neck_diameter;
+        g.neck_diameter = d;
+        g.neck_length *= k;
+        g.fillet_radius *= k;
+        g.shoulder_diameter *= k;
+        g.shoulder_length *= k;
+        s.tension.grip_length *= k;
       } else {
-        // The packing scales with the diameter (a geometrically similar lattice; the bond
-        // values follow through bond.reference_particle_radius): the same material in every
-        // specimen, only its size differs.
-        // The layer count is whole, so the axial pitch follows only as closely as it can; the
-        // sphere radius keeps its ratio to whichever of the two is smaller (no overlap).
+        // The whole stem scales with the diameter, packing included (spheres, pitch, length):
+        // an exactly similar lattice, so the same material at another size (the bond values
+        // follow through bond.reference_particle_radius). A partly scaled packing would not do:
+        // the bond set (pairs within the contact radius) would change with the diameter. The
+        // compression segment is then k x 20 mm long, and as a prism between plates carries a
+        // force in proportion to its length: its peak is reported for the real length (x 1/k).
         auto& g = s.geometry;
         const double k = d / g.diameter;
-        const double t0 = g.length / std::max(1L, std::lround(g.length / g.layer_pitch));
-        g.layer_pitch *= k;
-        const double t = g.length / std::max(1L, std::lround(g.length / g.layer_pitch));
         g.diameter = d;
-        g.particle_radius *= std::min(k, t / t0);
+        g.length *= k;
+        g.layer_pitch *= k;
+        g.particle_radius *= k;
+        if (s.kind == stem::LabTest::compression) sr.force_scale = 1.0 / k;
       }
       char dir[32];
       std::snprintf(dir, sizeof dir, "/specimen_%02d", sr.number);
@@ -156,12 +169,15 @@ int cmd_validate(const ValidateArgs& a) {
   }
   if (a.per_specimen) {
     std::ofstream sp(a.out + "/specimens.csv"), dist(a.out + "/distribution.csv");
-    sp << "test,specimen,diameter_mm,physical_force_N,simulated_force_N,fractured,run_dir\n";
+    sp << "test,specimen,diameter_mm,physical_force_N,simulated_force_N,force_scale,fractured,run_dir\n";
     dist << "test,n,physical_mean_N,physical_sd_N,simulated_mean_N,simulated_sd_N,r_physical_diameter,"
             "r_simulated_diameter,r_physical_diameter2,r_simulated_diameter2\n";
     md << "\n## Specimen by specimen (each physical specimen's own measured diameter)\n\n"
-       << "Diameter: the stem's (compression, shear) or the neck's (tension). r: Pearson correlation of the "
-          "peak force with the diameter and with its square.\n\n"
+       << "Diameter: the stem's (compression, shear) or the neck's (tension). Each specimen is the nominal model "
+          "scaled to its diameter (packing included: the same material at another size; tension: the whole dog-bone "
+          "scaled to its neck); compression peaks are "
+          "given for the real 20 mm segment (x 1/k, the segment being k x 20 mm long). r: Pearson correlation of "
+          "the peak force with the diameter and with its square.\n\n"
        << "| test | n | physical mean +- sd (N) | simulated mean +- sd (N) | r(D, F) physical | r(D, F) simulated | "
           "r(D^2, F) physical | r(D^2, F) simulated |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& t : tests) {
@@ -171,11 +187,11 @@ int cmd_validate(const ValidateArgs& a) {
         d.push_back(s.diameter);
         d2.push_back(s.diameter * s.diameter);
         fp.push_back(s.physical);
-        fs.push_back(s.result.curve.peak_force);
+        fs.push_back(s.peak());
         char dir[32];
         std::snprintf(dir, sizeof dir, "specimen_%02d", s.number);
         sp << stem::lab_test_name(t.setup.kind) << "," << s.number << "," << s.diameter * 1e3 << "," << s.physical << ","
-           << s.result.curve.peak_force << "," << (s.result.fractured ? 1 : 0) << "," << t.name << "/" << dir << "\n";
+           << s.peak() << "," << s.force_scale << "," << (s.result.fractured ? 1 : 0) << "," << t.name << "/" << dir << "\n";
       }
       const Stats P = stats(fp), S = stats(fs);
       const double rp = correlation(d, fp), rs = correlation(d, fs), rp2 = correlation(d2, fp), rs2 = correlation(d2, fs);

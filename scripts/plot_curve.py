@@ -18,11 +18,11 @@ txt = lambda v: v.decode() if isinstance(v, bytes) else str(v)
 cols = txt(f["curve"].attrs["columns"]).split(",")
 c = f["curve"][:]
 d_mm, force = c[:, cols.index("displacement")] * 1e3, c[:, cols.index("force")]
-support = c[:, cols.index("support_force")]
+reaction = c[:, cols.index("reaction_force")]
 breaks = f["bond_breaks"][:]
 fig, ax = plt.subplots(figsize=(7, 4.5))
-ax.plot(d_mm, force, label="indenter (load cell)", lw=1.5)
-ax.plot(d_mm, support, label="supports", lw=0.8, alpha=0.7)
+ax.plot(d_mm, force, label="crosshead fixture (load cell)", lw=1.5)
+ax.plot(d_mm, reaction, label="other fixtures - weight", lw=0.8, alpha=0.7)
 if a.peak is not None:
     ax.axhspan(a.peak - a.sd, a.peak + a.sd, color="tab:red", alpha=0.15, lw=0)
     ax.axhline(a.peak, color="tab:red", lw=1, label=f"physical peak {a.peak:g} N")
@@ -30,7 +30,7 @@ if len(breaks):
     t0 = breaks["time"][0]
     ax.axvline(d_mm[min(range(len(c)), key=lambda k: abs(c[k, 0] - t0))], color="gray", ls=":", lw=1,
                label=f"first bond break ({len(breaks)} in all)")
-ax.set_xlabel("indenter displacement (mm)")
+ax.set_xlabel("crosshead displacement (mm)")
 ax.set_ylabel("force (N)")
 ax.set_title(f"{txt(f.attrs.get('test', 'run'))}: peak {force.max():.1f} N, status {txt(f.attrs['status'])}")
 ax.grid(alpha=0.3)

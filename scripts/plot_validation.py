@@ -41,6 +41,8 @@ def main(out):
         mine = [s for s in specimens if s["test"] == t["test"]]
         for k, s in enumerate(mine):
             d, f = read_curve(os.path.join(out, s["run_dir"], "curve.csv"))
+            scale = float(s.get("force_scale") or 1)  # compression: force of the real 20 mm segment
+            f = [scale * x for x in f]
             ax.plot(d, f, lw=0.8, color="tab:gray", alpha=0.7,
                     label="specimens (own diameters)" if k == 0 else None)
         d, f = read_curve(os.path.join(out, t["run_dir"], "curve.csv"))
