@@ -56,6 +56,12 @@ std::string fmt(double v, int prec = 2) {
   std::snprintf(b, sizeof b, "%.*f", prec, v);
   return b;
 }
+std::string signed_pct(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, "%+.1f %%", v);
+  return b;
+}
 
 }  // namespace
 
@@ -157,8 +163,8 @@ int cmd_validate(const ValidateArgs& a) {
     const double slope_err = ref_slope > 0 ? pct(r.curve.slope, ref_slope) : NAN;
     const std::string phys = fmt(t.physical.mean) + (t.physical.sd > 0 ? " +- " + fmt(t.physical.sd) : " (sd n/a)");
     md << "| " << stem::lab_test_name(t.setup.kind) << " | " << phys << " | " << fmt(r.curve.peak_force) << " | "
-       << fmt(pct(r.curve.peak_force, t.physical.mean), 1) << " % | " << fmt(r.curve.slope * 1e-3) << " | "
-       << (ref_slope > 0 ? fmt(slope_err, 1) + " %" : "n/a (physical slope not published)") << " | "
+       << signed_pct(pct(r.curve.peak_force, t.physical.mean)) << " | " << fmt(r.curve.slope * 1e-3) << " | "
+       << (ref_slope > 0 ? signed_pct(slope_err) : "n/a (physical slope not published)") << " | "
        << fmt(r.curve.disp_at_peak * 1e3, 3) << " | " << (r.fractured ? "yes" : "no") << " | " << fmt(r.wall_seconds, 1)
        << " |\n";
     csv << stem::lab_test_name(t.setup.kind) << "," << t.physical.mean << "," << t.physical.sd << "," << r.curve.peak_force
