@@ -33,22 +33,31 @@ struct SpecimenRun {
 
 struct TestRow {
   std::string scenario, name;
+  std::string text;  // the scenario (and parameter file) text, for the run files' provenance
   stem::LabSetup setup;
   Stats physical;               // N
   stem::LabResult nominal;
   std::vector<SpecimenRun> specimens;
 };
 
-// The physical peaks of one test over table7's specimens, and each one's governing diameter.
-std::vector<std::pair<double, double>> table7_column(stem::LabTest t, const std::vector<PhysicalSpecimen>& rows) {
-  std::vector<std::pair<double, double>> v;
+// The physical peaks of one test over table7's specimens, each one's governing diameter and,
+// for tension, its length.
+struct PhysicalPoint {
+  double diameter, force, length;  // m, N, m (0 = not given)
+};
+std::vector<PhysicalPoint> table7_column(stem::LabTest t, const std::vector<PhysicalSpecimen>& rows) {
+  std::vector<PhysicalPoint> v;
   for (const auto& r : rows) {
-    if (t == stem::LabTest::compression) v.emplace_back(r.compression_diameter, r.compression_force);
-    if (t == stem::LabTest::tension) v.emplace_back(r.tension_neck_diameter, r.tension_force);
-    if (t == stem::LabTest::shear) v.emplace_back(r.shear_diameter, r.shear_force);
+    if (t == stem::LabTest::compression) v.push_back({r.compression_diameter, r.compression_force, 0});
+    if (t == stem::LabTest::tension) v.push_back({r.tension_neck_diameter, r.tension_force, r.tension_length});
+    if (t == stem::LabTest::shear) v.push_back({r.shear_diameter, r.shear_force, 0});
   }
   return v;
 }
+
+// table7's tension lengths (about 100 mm) are read as the specimens' overall lengths; the
+// model's neck length is scaled by length / this (docs/validation.md).
+constexpr double kNominalTensionLength = 100e-3;  // m
 
 std::string fmt(double v, int prec = 2) {
   if (!std::isfinite(v)) return "n/a";
@@ -79,34 +88,35 @@ int cmd_validate(const ValidateArgs& a) {
     t.name = r.string("run.name", std::string("run"));
     t.setup = read_lab_setup(r);
     r.check_all_used();
+    t.text = r.text();
     if (a.threads > 0) t.setup.solver.threads = a.threads;
     const auto col = table7_column(t.setup.kind, rows7);
     if (col.empty()) {
       t.physical = {t.setup.reference_peak, t.setup.reference_peak_sd, 0};  // bending: the paper's mean only
     } else {
       std::vector<double> f7;
-      for (auto& [d, fp] : col) f7.push_back(fp);
+      for (const auto& p : col) f7.push_back(p.force);
       t.physical = stats(f7);
     }
     tests.push_back(std::move(t));
   }
   std::filesystem::create_directories(a.out);
+  // Files of an earlier validation in this folder must not pass for this one's.
   for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv"})
     std::filesystem::remove(std::filesystem::path(a.out) / stale);
+  for (const auto& t : tests) std::filesystem::remove(std::filesystem::path(a.out) / (t.name + ".png"));
   install_signal_handlers();
   for (auto& t : tests) {
-    ScenarioReader r(t.scenario);  // the text, for the run file's provenance
-    std::string text = r.text();
-    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material"}), text = r.text();
-    t.nominal = run_lab_once(t.setup, a.out + "/" + t.name + "/nominal", t.name, text);
+    t.nominal = run_lab_once(t.setup, a.out + "/" + t.name + "/nominal", t.name, t.text);
     print_lab(t.setup, t.nominal, a.out + "/" + t.name + "/nominal");
     if (t.nominal.interrupted) return 130;
     if (!a.per_specimen) continue;
-    for (const auto& [d, fp] : table7_column(t.setup.kind, rows7)) {
+    for (const auto& phys : table7_column(t.setup.kind, rows7)) {
+      const double d = phys.diameter;
       SpecimenRun sr;
       sr.number = static_cast<int>(t.specimens.size()) + 1;
       sr.diameter = d;
-      sr.physical = fp;
+      sr.physical = phys.force;
       stem::LabSetup s = t.setup;
       if (s.kind == stem::LabTest::tension) {
         // The whole dog-bone scales with its neck (fillet, shoulders, grips; the lattice pitch
@@ -120,6 +130,7 @@ int cmd_validate(const ValidateArgs& a) {
         g.shoulder_diameter *= k;
         g.shoulder_length *= k;
         s.tension.grip_length *= k;
+        g.neck_length *= phys.length / kNominalTensionLength;  // and its own length
       } else {
         // The whole stem scales with the diameter, packing included (spheres, pitch, length):
         // an exactly similar lattice, so the same material at another size (the bond values
@@ -137,7 +148,7 @@ int cmd_validate(const ValidateArgs& a) {
       }
       char dir[32];
       std::snprintf(dir, sizeof dir, "/specimen_%02d", sr.number);
-      sr.result = run_lab_once(s, a.out + "/" + t.name + dir, t.name + dir, text);
+      sr.result = run_lab_once(s, a.out + "/" + t.name + dir, t.name + dir, t.text);
       if (sr.result.interrupted) return 130;
       t.specimens.push_back(std::move(sr));
     }

@@ -85,8 +85,9 @@ TEST_CASE("Dog-bone generator: the neck diameter and fillet geometry asked for",
   CHECK_THROWS_AS(stem::pack_dogbone(d), sim::UserError);
 }
 
-TEST_CASE("Action equals reaction at every wall fixture (compression plates, shear blade and blocks)", "[lab][balance]") {
-  for (const char* name : {"compression", "shear"}) {
+TEST_CASE("Action equals reaction at every wall fixture (bending rods, compression plates, shear blade and blocks)",
+          "[lab][balance]") {
+  for (const char* name : {"bending", "compression", "shear"}) {
     auto rig = stem::build_rig(tiny(name));
     sim::Simulation& s = *rig.sim;
     int k = 0;
