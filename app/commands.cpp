@@ -210,7 +210,8 @@ int cmd_bench(const BenchArgs& a) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double ns = wall / (static_cast<double>(a.steps) * s.model.size()) * 1e9;
     std::printf("%s threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f\n",
-                stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
+                // "bending threads=..." as benchmarks/run_peer_comparison.sh parses it
+                setup.kind == stem::LabTest::bending ? "bending" : stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
                 wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9);
     std::fflush(stdout);
   }
