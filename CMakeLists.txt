@@ -24,10 +24,12 @@ include(Catch)
 find_package(tomlplusplus 3 REQUIRED CONFIG)              # tomlplusplus::tomlplusplus
 find_package(CLI11 2.1 REQUIRED CONFIG)                   # CLI11::CLI11
 find_package(OpenMP REQUIRED COMPONENTS CXX)              # OpenMP::OpenMP_CXX
+find_package(Boost 1.74 REQUIRED)                         # Boost::headers (Boost.Math distributions)
 
 add_subdirectory(sim)
 add_subdirectory(stem)
 add_subdirectory(machine)
+add_subdirectory(calibration)
 add_subdirectory(app)
 
 enable_testing()

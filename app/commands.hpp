@@ -27,6 +27,18 @@ struct ValidateArgs {
   bool plots = true;
   int threads = 0;
 };
+struct DoeFitArgs {
+  std::string table, response, model = "quadratic", out;
+  double target = 0, box = 1.0;
+  bool target_set = false;
+};
+struct DoeDesignArgs {
+  std::string kind, factors, out, alpha = "rotatable";
+  std::vector<std::string> only;
+  int centre_points = 3;
+};
+int cmd_doe_fit(const DoeFitArgs& a);
+int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);
 int cmd_validate(const ValidateArgs& a);
 int cmd_mesh_cylinder(const MeshArgs& a);

@@ -1,6 +1,7 @@
 // stemcut: the command-line program. Subcommands in the spirit of git:
 //   stemcut run FILE [--out DIR] [--rate-check]   run a scenario (a lab test)
 //   stemcut validate [--parameters FILE] [--per-specimen]   the four lab tests vs the rig
+//   stemcut doe fit TABLE --response COL | doe design pb|bbd|ccd --factors FILE   DOE statistics
 //   stemcut bench [--steps N]                       engine speed, ns per particle-step
 //   stemcut mesh cylinder --diameter D --length L --out FILE   a rod mesh for fixtures
 #include <CLI/CLI.hpp>
@@ -33,6 +34,24 @@ int main(int argc, char** argv) {
   c_val->add_option("--reference", val.reference, "physical specimens (default: <scenarios>/reference/table7_physical_tests.csv)");
   c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
   c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
+  app::DoeFitArgs dfit;
+  app::DoeDesignArgs ddes;
+  auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
+  c_doe->require_subcommand(1);
+  auto* c_fit = c_doe->add_subcommand("fit", "least-squares response surface of a CSV table, with ANOVA");
+  c_fit->add_option("table", dfit.table, "CSV: coded factor columns, the response column (a 'run' column is ignored)")->required();
+  c_fit->add_option("--response", dfit.response, "the response column")->required();
+  c_fit->add_option("--model", dfit.model, "linear (main effects) or quadratic (default)");
+  c_fit->add_option("--out", dfit.out, "write coefficients.csv, anova.csv, statistics.csv here");
+  auto* o_target = c_fit->add_option("--target", dfit.target, "also find the coded settings that give this response");
+  c_fit->add_option("--box", dfit.box, "half width of the coded search box for --target (default 1)");
+  auto* c_des = c_doe->add_subcommand("design", "a design table to run: pb, bbd or ccd");
+  c_des->add_option("kind", ddes.kind, "pb (Plackett-Burman, 12 runs), bbd (Box-Behnken, 3 factors), ccd (central composite)")->required();
+  c_des->add_option("--factors", ddes.factors, "factor table CSV: symbol,name,low,medium,high")->required();
+  c_des->add_option("--only", ddes.only, "use only these factor symbols (default: all)");
+  c_des->add_option("--centre-points", ddes.centre_points, "centre runs (default 3)")->check(CLI::Range(0, 100));
+  c_des->add_option("--alpha", ddes.alpha, "ccd axial distance: rotatable (default) or face");
+  c_des->add_option("--out", ddes.out, "output CSV (default: standard output)");
   app::BenchArgs bench;
   auto* c_bench = cli.add_subcommand("bench", "fixed bonded bending workload; prints ns per particle-step");
   c_bench->add_option("--steps", bench.steps, "timed steps per configuration")->check(CLI::PositiveNumber);
@@ -52,6 +71,8 @@ int main(int argc, char** argv) {
   try {
     if (*c_run) return app::cmd_run(run);
     if (*c_val) return app::cmd_validate(val);
+    if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }
+    if (*c_des) return app::cmd_doe_design(ddes);
     if (*c_bench) return app::cmd_bench(bench);
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
   } catch (const sim::UserError& e) {

@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -43,4 +43,20 @@ add_test(NAME cli.parameter_file_with_other_tables_is_one_clear_error
 add_test(NAME cli.bad_value_in_parameter_file_names_that_file
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_parameter_value.toml: key 'bond.normal_stiffness'"
           ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameter_value.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# stemcut doe: the study's Box-Behnken table through the command line, and its files.
+add_test(NAME cli.doe_fit_table3
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut doe fit scenarios/reference/table3_box_behnken.csv --response FB_N
+          --out ${PROJECT_BINARY_DIR}/test_out/doe_table3
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.doe_fit_table3 PROPERTIES FIXTURES_SETUP doe_run
+  PASS_REGULAR_EXPRESSION "ks\\*Rb +1317\\.69.*R\\^2 0\\.9879")
+add_test(NAME output.doe_files_have_table5_names
+  COMMAND /usr/bin/python3 -c "import csv,sys; d=sys.argv[1]; a=[r['source'] for r in csv.DictReader(open(d+'/anova.csv'))]; c=[r['term'] for r in csv.DictReader(open(d+'/coefficients.csv'))]; assert a[:2]==['model','kn'] and 'kn*ks' in a and 'kn^2' in a and a[-3:]==['lack_of_fit','pure_error','total'], a; assert c[0]=='intercept' and 'ks*Rb' in c, c; print('anova.csv', a)"
+          ${PROJECT_BINARY_DIR}/test_out/doe_table3)
+set_tests_properties(output.doe_files_have_table5_names PROPERTIES FIXTURES_REQUIRED doe_run)
+add_test(NAME cli.doe_missing_response_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "table3_box_behnken.csv: no column 'FB' \\(the --response column\\)"
+          ${PROJECT_BINARY_DIR}/stemcut doe fit scenarios/reference/table3_box_behnken.csv --response FB
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,109 @@
+#include "calibration/design.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sim/types.hpp"
+
+namespace calibration {
+
+static std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) out.push_back(c);
+  return out;
+}
+
+std::vector<Factor> read_factor_table(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot open the factor table");
+  std::string line;
+  std::getline(f, line);
+  const auto head = split_csv(line);
+  auto col = [&](const char* name) {
+    for (size_t k = 0; k < head.size(); ++k)
+      if (head[k] == name) return k;
+    throw sim::UserError(path + ": column '" + name + "' missing (a factor table has symbol,name,low,medium,high)");
+  };
+  const size_t cs = col("symbol"), cn = col("name"), cl = col("low"), cm = col("medium"), ch = col("high");
+  std::vector<Factor> out;
+  int row = 1;
+  while (std::getline(f, line)) {
+    ++row;
+    if (line.empty()) continue;
+    const auto c = split_csv(line);
+    Factor fa;
+    try {
+      fa.symbol = c.at(cs);
+      fa.name = c.at(cn);
+      fa.low = std::stod(c.at(cl));
+      fa.medium = std::stod(c.at(cm));
+      fa.high = std::stod(c.at(ch));
+    } catch (const std::exception&) {
+      throw sim::UserError(path + ":" + std::to_string(row) + ": expected symbol,name,low,medium,high with numbers");
+    }
+    if (!(fa.low < fa.high)) throw sim::UserError(path + ":" + std::to_string(row) + ": low must be below high");
+    if (std::abs(fa.medium - 0.5 * (fa.low + fa.high)) > 1e-6 * (fa.high - fa.low))
+      throw sim::UserError(path + ":" + std::to_string(row) + ": medium must be the centre of low and high (coded 0)");
+    out.push_back(fa);
+  }
+  if (out.empty()) throw sim::UserError(path + ": no factor rows");
+  return out;
+}
+
+Design plackett_burman(const std::vector<std::string>& factors, int centre_points) {
+  const int k = static_cast<int>(factors.size());
+  if (k < 1 || k > 11) throw sim::UserError("Plackett-Burman (12 runs) takes 1 to 11 factors, got " + std::to_string(k));
+  static const int gen[11] = {1, 1, -1, 1, 1, 1, -1, -1, -1, 1, -1};
+  Design d{factors, {}};
+  for (int r = 0; r < 11; ++r) {
+    std::vector<double> row(k);
+    for (int j = 0; j < k; ++j) row[j] = gen[((j - r) % 11 + 11) % 11];  // cyclic shift right by r
+    d.runs.push_back(row);
+  }
+  d.runs.push_back(std::vector<double>(k, -1.0));
+  for (int c = 0; c < centre_points; ++c) d.runs.push_back(std::vector<double>(k, 0.0));
+  return d;
+}
+
+Design box_behnken(const std::vector<std::string>& factors, int centre_points) {
+  if (factors.size() != 3) throw sim::UserError("Box-Behnken is built here for 3 factors");
+  Design d{factors, {}};
+  const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  for (const auto& p : pairs)
+    for (int b : {-1, 1})
+      for (int a : {-1, 1}) {
+        std::vector<double> row(3, 0.0);
+        row[p[0]] = a;
+        row[p[1]] = b;
+        d.runs.push_back(row);
+      }
+  for (int c = 0; c < centre_points; ++c) d.runs.push_back(std::vector<double>(3, 0.0));
+  return d;
+}
+
+double rotatable_alpha(int k) { return std::pow(std::pow(2.0, k), 0.25); }
+
+Design central_composite(const std::vector<std::string>& factors, double alpha, int centre_points) {
+  const int k = static_cast<int>(factors.size());
+  if (k < 2 || k > 6) throw sim::UserError("central composite takes 2 to 6 factors");
+  if (!(alpha > 0)) throw sim::UserError("central composite alpha must be positive");
+  Design d{factors, {}};
+  for (int m = 0; m < (1 << k); ++m) {
+    std::vector<double> row(k);
+    for (int j = 0; j < k; ++j) row[j] = (m >> j) & 1 ? 1.0 : -1.0;
+    d.runs.push_back(row);
+  }
+  for (int j = 0; j < k; ++j)
+    for (double s : {-alpha, alpha}) {
+      std::vector<double> row(k, 0.0);
+      row[j] = s;
+      d.runs.push_back(row);
+    }
+  for (int c = 0; c < centre_points; ++c) d.runs.push_back(std::vector<double>(k, 0.0));
+  return d;
+}
+
+}  // namespace calibration

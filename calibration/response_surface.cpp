@@ -1,0 +1,187 @@
+#include "calibration/response_surface.hpp"
+
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sim/types.hpp"
+
+namespace calibration {
+
+std::vector<Term> model_terms(const std::vector<std::string>& f, ModelKind kind) {
+  std::vector<Term> t{{{}, "intercept"}};
+  const int k = static_cast<int>(f.size());
+  for (int i = 0; i < k; ++i) t.push_back({{i}, f[i]});
+  if (kind == ModelKind::quadratic) {
+    for (int i = 0; i < k; ++i)
+      for (int j = i + 1; j < k; ++j) t.push_back({{i, j}, f[i] + "*" + f[j]});
+    for (int i = 0; i < k; ++i) t.push_back({{i, i}, f[i] + "^2"});
+  }
+  return t;
+}
+
+double Fit::predict(const std::vector<double>& x) const {
+  double s = 0;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    double v = coef[static_cast<long>(k)];
+    for (int i : terms[k].factors) v *= x[i];
+    s += v;
+  }
+  return s;
+}
+
+const AnovaRow& Fit::row(const std::string& source) const {
+  for (const auto& r : anova)
+    if (r.source == source) return r;
+  throw sim::UserError("no ANOVA row '" + source + "'");
+}
+
+namespace {
+
+Eigen::MatrixXd model_matrix(const std::vector<Term>& terms, const std::vector<std::vector<double>>& X) {
+  Eigen::MatrixXd M(static_cast<long>(X.size()), static_cast<long>(terms.size()));
+  for (size_t r = 0; r < X.size(); ++r)
+    for (size_t k = 0; k < terms.size(); ++k) {
+      double v = 1;
+      for (int i : terms[k].factors) v *= X[r][i];
+      M(static_cast<long>(r), static_cast<long>(k)) = v;
+    }
+  return M;
+}
+
+// Residual sum of squares of the least-squares fit of y on M.
+double sse_of(const Eigen::MatrixXd& M, const Eigen::VectorXd& y, Eigen::VectorXd* coef = nullptr) {
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M);
+  if (qr.rank() < M.cols()) throw sim::UserError("the design cannot estimate this model (singular: some terms are aliased)");
+  const Eigen::VectorXd b = qr.solve(y);
+  if (coef) *coef = b;
+  return (y - M * b).squaredNorm();
+}
+
+double f_p_value(double F, double d1, double d2) {
+  if (!(d1 > 0) || !(d2 > 0) || !std::isfinite(F)) return std::numeric_limits<double>::quiet_NaN();
+  if (F <= 0) return 1.0;
+  return boost::math::cdf(boost::math::complement(boost::math::fisher_f(d1, d2), F));
+}
+
+}  // namespace
+
+Fit fit_response_surface(const std::vector<std::string>& factors, const std::vector<std::vector<double>>& X,
+                         const std::vector<double>& yv, ModelKind kind) {
+  Fit fit;
+  fit.factors = factors;
+  fit.terms = model_terms(factors, kind);
+  fit.n = static_cast<int>(yv.size());
+  fit.p = static_cast<int>(fit.terms.size());
+  if (fit.n <= fit.p)
+    throw sim::UserError("the table has " + std::to_string(fit.n) + " runs; the " +
+                         (kind == ModelKind::linear ? std::string("linear") : std::string("quadratic")) + " model of " +
+                         std::to_string(factors.size()) + " factors needs more than " + std::to_string(fit.p));
+  const Eigen::MatrixXd M = model_matrix(fit.terms, X);
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(yv.data(), fit.n);
+  const double sse = sse_of(M, y, &fit.coef);
+  fit.mean = y.mean();
+  const double sst = (y.array() - fit.mean).square().sum();
+  const double df_res = fit.n - fit.p, mse = sse / df_res;
+  // standard errors: sqrt(mse (M^T M)^-1_kk); hat matrix diagonal for PRESS
+  const Eigen::MatrixXd XtXi = (M.transpose() * M).inverse();
+  fit.std_error = (mse * XtXi.diagonal().array()).sqrt().matrix();
+  fit.t = fit.coef.cwiseQuotient(fit.std_error);
+  const Eigen::VectorXd e = y - M * fit.coef;
+  fit.press = 0;
+  for (int r = 0; r < fit.n; ++r) {
+    const double h = M.row(r) * XtXi * M.row(r).transpose();
+    fit.press += std::pow(e[r] / (1 - h), 2);
+  }
+  fit.r2 = 1 - sse / sst;
+  fit.adj_r2 = 1 - (sse / df_res) / (sst / (fit.n - 1));
+  fit.pred_r2 = 1 - fit.press / sst;
+  fit.std_dev = std::sqrt(mse);
+  fit.cv_percent = 100 * fit.std_dev / fit.mean;
+  fit.t_limit = boost::math::quantile(boost::math::complement(boost::math::students_t(df_res), 0.025));
+
+  AnovaRow model{"model", sst - sse, static_cast<double>(fit.p - 1)};
+  model.mean_square = model.sum_of_squares / model.df;
+  model.F = model.mean_square / mse;
+  model.p = f_p_value(model.F, model.df, df_res);
+  fit.anova.push_back(model);
+  // Partial (type III) sum of squares of a term: the rise of the residual when it is dropped.
+  for (int k = 1; k < fit.p; ++k) {
+    Eigen::MatrixXd Mr(fit.n, fit.p - 1);
+    Mr << M.leftCols(k), M.rightCols(fit.p - 1 - k);
+    AnovaRow r{fit.terms[k].name, sse_of(Mr, y) - sse, 1};
+    r.mean_square = r.sum_of_squares;
+    r.F = r.mean_square / mse;
+    r.p = f_p_value(r.F, 1, df_res);
+    fit.anova.push_back(r);
+  }
+  fit.anova.push_back({"residual", sse, df_res, mse});
+  // Pure error from runs repeated at identical factor settings; lack of fit is the rest.
+  std::map<std::vector<double>, std::vector<double>> groups;
+  for (int r = 0; r < fit.n; ++r) groups[X[r]].push_back(yv[r]);
+  double sspe = 0, dfpe = 0;
+  for (const auto& [x, ys] : groups) {
+    if (ys.size() < 2) continue;
+    double m = 0;
+    for (double v : ys) m += v;
+    m /= ys.size();
+    for (double v : ys) sspe += (v - m) * (v - m);
+    dfpe += ys.size() - 1;
+  }
+  const double dflof = df_res - dfpe;
+  if (dfpe > 0 && dflof > 0) {
+    AnovaRow lof{"lack_of_fit", sse - sspe, dflof, (sse - sspe) / dflof};
+    AnovaRow pe{"pure_error", sspe, dfpe, sspe / dfpe};
+    lof.F = lof.mean_square / pe.mean_square;
+    lof.p = f_p_value(lof.F, dflof, dfpe);
+    fit.anova.push_back(lof);
+    fit.anova.push_back(pe);
+  }
+  fit.anova.push_back({"total", sst, static_cast<double>(fit.n - 1)});
+  return fit;
+}
+
+Table read_design_table(const std::string& path, const std::string& response) {
+  std::ifstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot open the design table");
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::string> head;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) head.push_back(c);
+  }
+  int ry = -1;
+  std::vector<int> fx;
+  Table t;
+  for (int k = 0; k < static_cast<int>(head.size()); ++k) {
+    if (head[k] == response) ry = k;
+    else if (head[k] != "run") { fx.push_back(k); t.factors.push_back(head[k]); }
+  }
+  if (ry < 0) throw sim::UserError(path + ": no column '" + response + "' (the --response column)");
+  if (t.factors.empty()) throw sim::UserError(path + ": no factor columns besides '" + response + "'");
+  int row = 1;
+  while (std::getline(f, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    try {
+      std::vector<double> x;
+      for (int k : fx) x.push_back(std::stod(c.at(k)));
+      t.y.push_back(std::stod(c.at(ry)));
+      t.X.push_back(x);
+    } catch (const std::exception&) {
+      throw sim::UserError(path + ":" + std::to_string(row) + ": every factor and the response must be a number");
+    }
+  }
+  return t;
+}
+
+}  // namespace calibration

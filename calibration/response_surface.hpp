@@ -1,0 +1,55 @@
+#pragma once
+// Least-squares response surfaces and their analysis of variance, as Design-Expert reports
+// them: main-effect (linear) or full quadratic models in coded factors; partial (type III)
+// sums of squares per term, F and p values (Boost.Math's F distribution), R^2, adjusted and
+// predicted R^2 (PRESS), lack of fit against pure error where runs are replicated, the
+// coefficient of variation, and the standardised effects of a Pareto chart.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace calibration {
+
+enum class ModelKind { linear, quadratic };
+
+// A term: the product of the listed factor columns (empty = intercept; {i, i} = square).
+struct Term {
+  std::vector<int> factors;
+  std::string name;  // "kn", "kn*ks", "kn^2" (table5's naming), "intercept"
+};
+std::vector<Term> model_terms(const std::vector<std::string>& factors, ModelKind kind);
+
+struct AnovaRow {
+  std::string source;  // a term's name, or model, residual, lack_of_fit, pure_error, total
+  double sum_of_squares = 0, df = 0, mean_square = 0;
+  double F = std::numeric_limits<double>::quiet_NaN(), p = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct Fit {
+  std::vector<std::string> factors;
+  std::vector<Term> terms;
+  Eigen::VectorXd coef, std_error, t;  // per term
+  std::vector<AnovaRow> anova;         // model, terms..., residual, [lack_of_fit, pure_error], total
+  double r2 = 0, adj_r2 = 0, pred_r2 = 0, press = 0, cv_percent = 0, std_dev = 0, mean = 0;
+  double t_limit = 0;  // two-sided 5 % t value at the residual df (Pareto chart limit)
+  int n = 0, p = 0;
+  double predict(const std::vector<double>& coded) const;
+  const AnovaRow& row(const std::string& source) const;
+};
+
+// X: runs x factors (coded), y: response. Throws sim::UserError when the model cannot be
+// estimated (fewer runs than terms, or a singular design).
+Fit fit_response_surface(const std::vector<std::string>& factors, const std::vector<std::vector<double>>& X,
+                         const std::vector<double>& y, ModelKind kind);
+
+// A CSV table of coded factor columns and a response column (a "run" column is ignored).
+struct Table {
+  std::vector<std::string> factors;
+  std::vector<std::vector<double>> X;
+  std::vector<double> y;
+};
+Table read_design_table(const std::string& path, const std::string& response);
+
+}  // namespace calibration
