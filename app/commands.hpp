@@ -37,6 +37,11 @@ struct DoeDesignArgs {
   std::vector<std::string> only;
   int centre_points = 3;
 };
+struct CalibrateArgs {
+  std::string file, out, job_list;
+  int jobs = 0;
+};
+int cmd_calibrate(const CalibrateArgs& a);
 int cmd_doe_fit(const DoeFitArgs& a);
 int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);

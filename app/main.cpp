@@ -34,6 +34,14 @@ int main(int argc, char** argv) {
   c_val->add_option("--reference", val.reference, "physical specimens (default: <scenarios>/reference/table7_physical_tests.csv)");
   c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
   c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
+  app::CalibrateArgs cal;
+  auto* c_cal = cli.add_subcommand("calibrate", "the study's calibration sequence (screening, Box-Behnken, central "
+                                                 "composite, optimum, validation) on our bending test");
+  c_cal->add_option("file", cal.file, "calibration file (TOML), e.g. scenarios/calibrate.toml")->required();
+  c_cal->add_option("--out", cal.out, "output folder (default: out/calibrate); rerunning resumes");
+  c_cal->add_option("--jobs", cal.jobs, "runs at a time (default: the file's calibrate.jobs)")->check(CLI::PositiveNumber);
+  c_cal->add_option("--job-list", cal.job_list, "write the next stage's runs to this file (one command per line, for "
+                                                 "GNU parallel or a Slurm array) instead of running them");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -71,6 +79,7 @@ int main(int argc, char** argv) {
   try {
     if (*c_run) return app::cmd_run(run);
     if (*c_val) return app::cmd_validate(val);
+    if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }
     if (*c_des) return app::cmd_doe_design(ddes);
     if (*c_bench) return app::cmd_bench(bench);

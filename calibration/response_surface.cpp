@@ -112,7 +112,10 @@ Fit fit_response_surface(const std::vector<std::string>& factors, const std::vec
   for (int k = 1; k < fit.p; ++k) {
     Eigen::MatrixXd Mr(fit.n, fit.p - 1);
     Mr << M.leftCols(k), M.rightCols(fit.p - 1 - k);
-    AnovaRow r{fit.terms[k].name, sse_of(Mr, y) - sse, 1};
+    // (rounding can leave a term that explains nothing at -1e-13: that is zero)
+    double ss = sse_of(Mr, y) - sse;
+    if (std::abs(ss) < 1e-12 * sst) ss = 0;
+    AnovaRow r{fit.terms[k].name, ss, 1};
     r.mean_square = r.sum_of_squares;
     r.F = r.mean_square / mse;
     r.p = f_p_value(r.F, 1, df_res);

@@ -60,3 +60,8 @@ add_test(NAME cli.doe_missing_response_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "table3_box_behnken.csv: no column 'FB' \\(the --response column\\)"
           ${PROJECT_BINARY_DIR}/stemcut doe fit scenarios/reference/table3_box_behnken.csv --response FB
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# stemcut calibrate on the reduced scenarios: the sequence, resume, a failed run, the job list.
+add_test(NAME cli.calibrate_reduced_resume_and_job_list
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/calibrate
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,98 @@
+#include "calibration/job_queue.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "sim/types.hpp"
+
+extern char** environ;
+
+namespace calibration {
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+pid_t spawn(const Job& j) {
+  std::filesystem::create_directories(j.dir);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = j.dir + "/job.log";
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> argv;
+  for (const auto& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+}  // namespace
+
+std::vector<JobOutcome> run_jobs(const std::vector<Job>& jobs, int parallel, const std::function<bool(const Job&)>& done,
+                                 const std::function<void(const JobOutcome&, int, int)>& on_finish) {
+  if (parallel < 1) throw sim::UserError("--jobs must be at least 1");
+  std::vector<JobOutcome> out(jobs.size());
+  std::map<pid_t, size_t> running;
+  size_t next = 0;
+  int finished = 0;
+  const int total = static_cast<int>(jobs.size());
+  auto finish = [&](size_t k) {
+    ++finished;
+    if (on_finish) on_finish(out[k], finished, total);
+  };
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      const size_t k = next++;
+      out[k].id = jobs[k].id;
+      if (done(jobs[k])) {
+        out[k].resumed = true;
+        finish(k);
+        continue;
+      }
+      const pid_t pid = spawn(jobs[k]);
+      if (pid < 0) {
+        out[k].exit_code = -1;
+        finish(k);
+        continue;
+      }
+      running[pid] = k;
+    }
+    if (running.empty()) continue;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t k = it->second;
+    running.erase(it);
+    out[k].exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    finish(k);
+  }
+  return out;
+}
+
+void write_job_list(const std::string& path, const std::vector<Job>& jobs) {
+  std::ofstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot write the job list");
+  for (const auto& j : jobs) {
+    f << "mkdir -p " << quote(j.dir) << " &&";
+    for (const auto& a : j.argv) f << " " << quote(a);
+    f << " > " << quote(j.dir + "/job.log") << " 2>&1\n";
+  }
+}
+
+}  // namespace calibration
