@@ -106,11 +106,19 @@ bool read_summary(const std::string& dir, RunResult& r) {
   return true;
 }
 
+// This program's own path, for the child runs. Resolved once: if the file is replaced while a
+// calibration runs (a rebuild), /proc/self/exe then names the old, deleted file.
 std::string self_exe() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw sim::UserError("cannot find the stemcut executable (/proc/self/exe)");
-  return p.string();
+  static const std::string path = [] {
+    std::error_code ec;
+    std::string p = fs::read_symlink("/proc/self/exe", ec).string();
+    if (ec) throw sim::UserError("cannot find the stemcut executable (/proc/self/exe)");
+    const std::string deleted = " (deleted)";
+    if (p.size() > deleted.size() && p.compare(p.size() - deleted.size(), deleted.size(), deleted) == 0)
+      p.resize(p.size() - deleted.size());  // replaced on disk: the new file at the same path
+    return p;
+  }();
+  return path;
 }
 
 // Runs (or resumes) one stage: a scenario per design row, then fits of peak and slope.
@@ -188,6 +196,10 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
     ys.push_back(st.runs[r].slope * 1e-3);
   }
   if (failed) std::printf("stage %s: %d run(s) failed and are excluded from the fit\n", st.name.c_str(), failed);
+  std::fflush(stdout);
+  if (X.size() <= model_terms(st.factors, model).size())
+    throw sim::UserError("stage " + st.name + ": only " + std::to_string(X.size()) + " of " +
+                         std::to_string(st.runs.size()) + " runs completed, too few to fit; see the runs' job.log in " + sdir);
   st.peak_fit = fit_response_surface(st.factors, X, yp, model);
   st.slope_fit = fit_response_surface(st.factors, X, ys, model);
   st.fitted = true;

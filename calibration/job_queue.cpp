@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -37,7 +38,11 @@ pid_t spawn(const Job& j) {
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  if (rc != 0) {  // say why in the job's log
+    std::ofstream(log) << "could not start " << j.argv[0] << ": " << std::strerror(rc) << "\n";
+    return -1;
+  }
+  return pid;
 }
 
 }  // namespace
