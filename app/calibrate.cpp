@@ -391,6 +391,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
     std::printf("\n%s", std::string(std::istreambuf_iterator<char>(vin), {}).c_str());
   }
   const std::string plot = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_calibration.py\" \"" + S.dir + "\"";
+  std::fflush(stdout);  // our lines before the script's
   if (std::system(plot.c_str()) != 0) {
     std::fprintf(stderr, "stemcut: error: the calibration plots were not drawn (%s failed)\n", plot.c_str());
     return 1;

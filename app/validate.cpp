@@ -232,6 +232,7 @@ int cmd_validate(const ValidateArgs& a) {
   std::fflush(stdout);
   if (!a.plots) return 0;
   const std::string cmd = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_validation.py\" \"" + a.out + "\"";
+  std::fflush(stdout);  // our lines before the script's
   if (std::system(cmd.c_str()) != 0) {
     std::fprintf(stderr, "stemcut: error: the plots were not drawn (%s failed); the tables above are complete\n",
                  cmd.c_str());
