@@ -200,8 +200,10 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
   if (X.size() <= model_terms(st.factors, model).size())
     throw sim::UserError("stage " + st.name + ": only " + std::to_string(X.size()) + " of " +
                          std::to_string(st.runs.size()) + " runs completed, too few to fit; see the runs' job.log in " + sdir);
-  st.peak_fit = fit_response_surface(st.factors, X, yp, model);
-  st.slope_fit = fit_response_surface(st.factors, X, ys, model);
+  // The simulator repeats its centre runs exactly: a curvature term would leave no residual
+  // to test against, so the screening's curvature stays in its residual.
+  st.peak_fit = fit_response_surface(st.factors, X, yp, model, false);
+  st.slope_fit = fit_response_surface(st.factors, X, ys, model, false);
   st.fitted = true;
   // the stage's table: every run, its settings and results
   std::ofstream c(sdir + "/runs.csv");
@@ -299,7 +301,8 @@ int cmd_calibrate(const CalibrateArgs& a) {
   if (!run_stage(S, a, pb, plackett_burman(all, S.centre_points), {}, ModelKind::linear)) return 0;
   std::vector<std::pair<double, std::string>> eff;
   for (size_t k = 1; k < pb.peak_fit.terms.size(); ++k)
-    if (std::find(S.strengths.begin(), S.strengths.end(), pb.peak_fit.terms[k].name) == S.strengths.end())
+    if (!pb.peak_fit.terms[k].curvature &&
+        std::find(S.strengths.begin(), S.strengths.end(), pb.peak_fit.terms[k].name) == S.strengths.end())
       eff.push_back({std::abs(pb.peak_fit.t[k]), pb.peak_fit.terms[k].name});
   std::sort(eff.rbegin(), eff.rend());
   std::vector<std::string> top;

@@ -2,6 +2,7 @@
 
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -23,13 +24,20 @@ std::vector<Term> model_terms(const std::vector<std::string>& f, ModelKind kind)
   return t;
 }
 
+double Term::value(const std::vector<double>& x) const {
+  if (curvature) {
+    for (double c : x)
+      if (c != 0) return 0.0;
+    return 1.0;
+  }
+  double v = 1;
+  for (int i : factors) v *= x[i];
+  return v;
+}
+
 double Fit::predict(const std::vector<double>& x) const {
   double s = 0;
-  for (size_t k = 0; k < terms.size(); ++k) {
-    double v = coef[static_cast<long>(k)];
-    for (int i : terms[k].factors) v *= x[i];
-    s += v;
-  }
+  for (size_t k = 0; k < terms.size(); ++k) s += coef[static_cast<long>(k)] * terms[k].value(x);
   return s;
 }
 
@@ -44,11 +52,7 @@ namespace {
 Eigen::MatrixXd model_matrix(const std::vector<Term>& terms, const std::vector<std::vector<double>>& X) {
   Eigen::MatrixXd M(static_cast<long>(X.size()), static_cast<long>(terms.size()));
   for (size_t r = 0; r < X.size(); ++r)
-    for (size_t k = 0; k < terms.size(); ++k) {
-      double v = 1;
-      for (int i : terms[k].factors) v *= X[r][i];
-      M(static_cast<long>(r), static_cast<long>(k)) = v;
-    }
+    for (size_t k = 0; k < terms.size(); ++k) M(static_cast<long>(r), static_cast<long>(k)) = terms[k].value(X[r]);
   return M;
 }
 
@@ -70,10 +74,20 @@ double f_p_value(double F, double d1, double d2) {
 }  // namespace
 
 Fit fit_response_surface(const std::vector<std::string>& factors, const std::vector<std::vector<double>>& X,
-                         const std::vector<double>& yv, ModelKind kind) {
+                         const std::vector<double>& yv, ModelKind kind, bool curvature) {
   Fit fit;
   fit.factors = factors;
   fit.terms = model_terms(factors, kind);
+  if (kind == ModelKind::linear && curvature) {
+    int centre = 0;
+    for (const auto& x : X) centre += std::all_of(x.begin(), x.end(), [](double c) { return c == 0; });
+    if (centre > 0 && centre < static_cast<int>(X.size())) {
+      Term c;
+      c.name = "curvature";
+      c.curvature = true;
+      fit.terms.push_back(c);
+    }
+  }
   fit.n = static_cast<int>(yv.size());
   fit.p = static_cast<int>(fit.terms.size());
   if (fit.n <= fit.p)

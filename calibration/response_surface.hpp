@@ -14,10 +14,13 @@ namespace calibration {
 
 enum class ModelKind { linear, quadratic };
 
-// A term: the product of the listed factor columns (empty = intercept; {i, i} = square).
+// A term: the product of the listed factor columns (empty = intercept; {i, i} = square), or
+// the curvature indicator of a two-level design with centre runs (1 at the centre, else 0).
 struct Term {
   std::vector<int> factors;
-  std::string name;  // "kn", "kn*ks", "kn^2" (table5's naming), "intercept"
+  std::string name;  // "kn", "kn*ks", "kn^2" (table5's naming), "intercept", "curvature"
+  bool curvature = false;
+  double value(const std::vector<double>& x) const;
 };
 std::vector<Term> model_terms(const std::vector<std::string>& factors, ModelKind kind);
 
@@ -40,9 +43,13 @@ struct Fit {
 };
 
 // X: runs x factors (coded), y: response. Throws sim::UserError when the model cannot be
-// estimated (fewer runs than terms, or a singular design).
+// estimated (fewer runs than terms, or a singular design). A linear model of a table with both
+// centre runs and other runs gets a `curvature` term, as Design-Expert reports it for
+// screening designs: the centre runs' departure from the plane, kept out of the residual.
+// `curvature = false` leaves the curvature in the residual (for a deterministic simulator,
+// whose repeated centre runs are identical: there the curvature term would leave no residual).
 Fit fit_response_surface(const std::vector<std::string>& factors, const std::vector<std::vector<double>>& X,
-                         const std::vector<double>& y, ModelKind kind);
+                         const std::vector<double>& y, ModelKind kind, bool curvature = true);
 
 // A CSV table of coded factor columns and a response column (a "run" column is ignored).
 struct Table {

@@ -26,6 +26,8 @@ def predict(coef, x):
     for term, b, _ in coef:
         if term == "intercept":
             y = y + b
+        elif term == "curvature":  # 1 at the centre run, 0 elsewhere
+            y = y + b * np.all([np.asarray(v) == 0 for v in x.values()], axis=0)
         elif term.endswith("^2"):
             y = y + b * x[term[:-2]] ** 2
         elif "*" in term:
@@ -41,7 +43,7 @@ def main(out):
     # Pareto chart of the screening
     coef = coefficients(os.path.join(out, "screening", "peak_coefficients.csv"))
     stats = {r["quantity"]: float(r["value"]) for r in csv.DictReader(open(os.path.join(out, "screening", "peak_statistics.csv")))}
-    eff = sorted([(abs(t), term) for term, _, t in coef if term != "intercept"], reverse=True)
+    eff = sorted([(abs(t), term) for term, _, t in coef if term not in ("intercept", "curvature")], reverse=True)
     ax = axes[0]
     ax.bar([e[1] for e in eff], [e[0] for e in eff], color="tab:blue")
     ax.axhline(stats["t_limit"], color="tab:red", lw=1, label=f"t limit (5 %) = {stats['t_limit']:.2f}")
@@ -76,7 +78,7 @@ def main(out):
     lo, hi = 1e300, 0
     for stage in STAGES:
         coef = coefficients(os.path.join(out, stage, "peak_coefficients.csv"))
-        factors = [t for t, _, _ in coef if t != "intercept" and "*" not in t and not t.endswith("^2")]
+        factors = [t for t, _, _ in coef if t not in ("intercept", "curvature") and "*" not in t and not t.endswith("^2")]
         sim, pred = [], []
         for r in csv.DictReader(open(os.path.join(out, stage, "runs.csv"))):
             if not r["peak_N"]:

@@ -89,16 +89,28 @@ TEST_CASE("Plackett-Burman screening of table2 ranks k_s, R_b, k_n as the larges
   const Table t = read_design_table(ref + "table2_plackett_burman.csv", "FB_N");
   const Fit fit = fit_response_surface(t.factors, t.X, t.y, ModelKind::linear);
   std::vector<std::pair<double, std::string>> effects;
-  for (size_t k = 1; k < fit.terms.size(); ++k) effects.push_back({std::abs(fit.t[k]), fit.terms[k].name});
+  for (size_t k = 1; k < fit.terms.size(); ++k)
+    if (!fit.terms[k].curvature) effects.push_back({std::abs(fit.t[k]), fit.terms[k].name});
   std::sort(effects.rbegin(), effects.rend());
   INFO(effects[0].second << " " << effects[0].first << ", " << effects[1].second << " " << effects[1].first << ", "
-                         << effects[2].second << " " << effects[2].first << ", next " << effects[3].second);
+                         << effects[2].second << " " << effects[2].first << ", next " << effects[3].second << " "
+                         << effects[3].first << "; t limit " << fit.t_limit);
   CHECK(effects[0].second == "ks");
   CHECK(effects[1].second == "Rb");
   CHECK(effects[2].second == "kn");
-  // (Their t values stay below the 5 % limit here: the three centre runs, 187 N against a
-  // factorial mean of 118 N, put strong curvature into the residual of a main-effect model.
-  // Design-Expert separates it as a curvature term; that is not built yet.)
+  // The centre runs (187 N against a factorial mean of 118 N) are curvature, kept out of the
+  // residual as Design-Expert does: its own term, with the factorial and centre means.
+  const AnovaRow& c = fit.row("curvature");
+  double yf = 0, yc = 0;
+  for (int r = 0; r < 12; ++r) yf += t.y[r] / 12;
+  for (int r = 12; r < 15; ++r) yc += t.y[r] / 3;
+  CHECK(c.sum_of_squares == Approx(12.0 * 3.0 * (yf - yc) * (yf - yc) / 15.0).epsilon(1e-9));
+  CHECK(c.p < 0.01);
+  CHECK(fit.row("residual").df == 2);
+  // k_s and R_b stand above the 5 % t limit (4.30 on 2 df); k_n (t = 4.0) just below it
+  CHECK(effects[1].first > fit.t_limit);
+  CHECK(effects[2].first < fit.t_limit);
+  CHECK(effects[2].first > 3.9);
 }
 
 TEST_CASE("The designs are the study's: PB as table2, BBD as table3, rotatable CCD containing table4", "[doe]") {
