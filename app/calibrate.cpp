@@ -63,7 +63,6 @@ struct Stage {
   std::vector<std::string> factors;  // symbols varied
   std::vector<RunResult> runs;
   Fit peak_fit, slope_fit;
-  bool fitted = false;
 };
 
 const Factor& factor(const Settings& s, const std::string& sym) {
@@ -144,7 +143,7 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
     for (const auto& [sym, v] : rr.values) set_path(t, kFactorKeys.at(sym), v);
     t.insert_or_assign("run", toml::table{{"name", st.name + "_" + std::to_string(r + 1)},
                                           {"test", "three_point_bending"}});
-    char id[16];
+    char id[24];
     std::snprintf(id, sizeof id, "%03zu", r + 1);
     const std::string dir = sdir + "/" + id;
     fs::create_directories(dir);
@@ -204,7 +203,6 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
   // to test against, so the screening's curvature stays in its residual.
   st.peak_fit = fit_response_surface(st.factors, X, yp, model, false);
   st.slope_fit = fit_response_surface(st.factors, X, ys, model, false);
-  st.fitted = true;
   // the stage's table: every run, its settings and results
   std::ofstream c(sdir + "/runs.csv");
   c << "run";
@@ -219,27 +217,8 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
     c << "," << (rr.ok ? std::to_string(rr.peak) : "") << "," << (rr.ok ? std::to_string(rr.slope * 1e-3) : "") << ","
       << rr.status << "\n";
   }
-  auto anova_csv = [&](const Fit& fit, const std::string& path) {
-    std::ofstream an(path);
-    an << "source,sum_of_squares,df,mean_square,F,p\n";
-    for (const auto& r : fit.anova) {
-      an << r.source << "," << r.sum_of_squares << "," << r.df << "," << r.mean_square << ",";
-      if (std::isfinite(r.F)) an << r.F;
-      an << ",";
-      if (std::isfinite(r.p)) an << r.p;
-      an << "\n";
-    }
-    const std::string stem_path = path.substr(0, path.size() - 9);  // ".../peak_"
-    std::ofstream stf(stem_path + "statistics.csv");
-    stf << "quantity,value\nr2," << fit.r2 << "\nadj_r2," << fit.adj_r2 << "\npred_r2," << fit.pred_r2
-        << "\ncv_percent," << fit.cv_percent << "\nt_limit," << fit.t_limit << "\n";
-    std::ofstream co(stem_path + "coefficients.csv");
-    co << "term,estimate,std_error,t\n";
-    for (size_t k = 0; k < fit.terms.size(); ++k)
-      co << fit.terms[k].name << "," << fit.coef[k] << "," << fit.std_error[k] << "," << fit.t[k] << "\n";
-  };
-  anova_csv(st.peak_fit, sdir + "/peak_anova.csv");
-  anova_csv(st.slope_fit, sdir + "/slope_anova.csv");
+  write_fit_files(st.peak_fit, sdir + "/peak_");
+  write_fit_files(st.slope_fit, sdir + "/slope_");
   return true;
 }
 
@@ -297,7 +276,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
   std::vector<std::string> all;
   for (const auto& f : S.factors) all.push_back(f.symbol);
   // 1. screening
-  Stage pb{"screening", all};
+  Stage pb{"screening", all, {}, {}, {}};
   if (!run_stage(S, a, pb, plackett_burman(all, S.centre_points), {}, ModelKind::linear)) return 0;
   std::vector<std::pair<double, std::string>> eff;
   for (size_t k = 1; k < pb.peak_fit.terms.size(); ++k)
@@ -312,7 +291,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
   std::map<std::string, double> medium;
   for (const auto& f : S.factors) medium[f.symbol] = f.medium;
   // 2. Box-Behnken on them, the rest at their medium level
-  Stage bbd{"box_behnken", top};
+  Stage bbd{"box_behnken", top, {}, {}, {}};
   std::map<std::string, double> fixed = medium;
   for (const auto& t : top) fixed.erase(t);
   if (!run_stage(S, a, bbd, box_behnken(top, S.centre_points), fixed, ModelKind::quadratic)) return 0;
@@ -320,7 +299,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
   std::map<std::string, double> opt = medium;
   for (size_t j = 0; j < top.size(); ++j) opt[top[j]] = factor(S, top[j]).decode(s1.coded[j]);
   // 3. central composite on the strengths, the surface factors at their optimum
-  Stage ccd{"central_composite", S.strengths};
+  Stage ccd{"central_composite", S.strengths, {}, {}, {}};
   fixed = opt;
   for (const auto& t : S.strengths) fixed.erase(t);
   const double alpha = rotatable_alpha(2);

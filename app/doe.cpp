@@ -2,7 +2,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "app/commands.hpp"
 #include "calibration/design.hpp"
@@ -59,28 +58,7 @@ int cmd_doe_fit(const DoeFitArgs& a) {
   }
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
-    std::ofstream c(a.out + "/coefficients.csv");
-    c << "term,estimate,std_error,t\n";
-    c.precision(10);
-    for (size_t k = 0; k < fit.terms.size(); ++k)
-      c << fit.terms[k].name << "," << fit.coef[static_cast<long>(k)] << "," << fit.std_error[static_cast<long>(k)] << ","
-        << fit.t[static_cast<long>(k)] << "\n";
-    std::ofstream an(a.out + "/anova.csv");
-    an << "source,sum_of_squares,df,mean_square,F,p\n";
-    an.precision(10);
-    for (const auto& r : fit.anova) {
-      an << r.source << "," << r.sum_of_squares << "," << r.df << ",";
-      if (r.source != "total") an << r.mean_square;
-      an << ",";
-      if (std::isfinite(r.F)) an << r.F;
-      an << ",";
-      if (std::isfinite(r.p)) an << r.p;
-      an << "\n";
-    }
-    std::ofstream st(a.out + "/statistics.csv");
-    st << "quantity,value\nr2," << fit.r2 << "\nadj_r2," << fit.adj_r2 << "\npred_r2," << fit.pred_r2 << "\npress,"
-       << fit.press << "\nstd_dev," << fit.std_dev << "\nmean," << fit.mean << "\ncv_percent," << fit.cv_percent
-       << "\nt_limit," << fit.t_limit << "\n";
+    write_fit_files(fit, a.out + "/");
     std::printf("wrote %s/coefficients.csv, anova.csv, statistics.csv\n", a.out.c_str());
   }
   return 0;

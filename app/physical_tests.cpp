@@ -5,24 +5,19 @@
 #include <limits>
 #include <sstream>
 
+#include "calibration/csv.hpp"
 #include "sim/types.hpp"
 
 namespace app {
 
-static std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
+using calibration::split_csv;
 
 std::vector<PhysicalSpecimen> read_table7(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw sim::UserError(path + ": cannot open the table of physical specimens");
   std::string line;
   std::getline(f, line);
-  const auto head = split(line);
+  const auto head = split_csv(line);
   auto col = [&](const std::string& name) {
     for (size_t k = 0; k < head.size(); ++k)
       if (head[k] == name) return k;
@@ -35,7 +30,7 @@ std::vector<PhysicalSpecimen> read_table7(const std::string& path) {
   int line_no = 1;
   while (std::getline(f, line)) {
     ++line_no;
-    const auto c = split(line);
+    const auto c = split_csv(line);
     if (c.empty() || c[c_no].empty() || !std::isdigit(static_cast<unsigned char>(c[c_no][0]))) continue;  // e.g. the EDEM row
     try {
       PhysicalSpecimen p;

@@ -4,17 +4,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "calibration/csv.hpp"
 #include "sim/types.hpp"
 
 namespace calibration {
-
-static std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string c;
-  while (std::getline(ss, c, ',')) out.push_back(c);
-  return out;
-}
 
 std::vector<Factor> read_factor_table(const std::string& path) {
   std::ifstream f(path);

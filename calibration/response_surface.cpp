@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "calibration/csv.hpp"
 #include "sim/types.hpp"
 
 namespace calibration {
@@ -161,17 +162,40 @@ Fit fit_response_surface(const std::vector<std::string>& factors, const std::vec
   return fit;
 }
 
+void write_fit_files(const Fit& fit, const std::string& prefix) {
+  std::ofstream c(prefix + "coefficients.csv");
+  if (!c) throw sim::UserError(prefix + "coefficients.csv: cannot write");
+  c.precision(10);
+  c << "term,estimate,std_error,t\n";
+  for (size_t k = 0; k < fit.terms.size(); ++k) {
+    const long i = static_cast<long>(k);
+    c << fit.terms[k].name << "," << fit.coef[i] << "," << fit.std_error[i] << "," << fit.t[i] << "\n";
+  }
+  std::ofstream an(prefix + "anova.csv");
+  an.precision(10);
+  an << "source,sum_of_squares,df,mean_square,F,p\n";
+  for (const auto& r : fit.anova) {
+    an << r.source << "," << r.sum_of_squares << "," << r.df << ",";
+    if (r.source != "total") an << r.mean_square;
+    an << ",";
+    if (std::isfinite(r.F)) an << r.F;
+    an << ",";
+    if (std::isfinite(r.p)) an << r.p;
+    an << "\n";
+  }
+  std::ofstream st(prefix + "statistics.csv");
+  st.precision(10);
+  st << "quantity,value\nr2," << fit.r2 << "\nadj_r2," << fit.adj_r2 << "\npred_r2," << fit.pred_r2 << "\npress,"
+     << fit.press << "\nstd_dev," << fit.std_dev << "\nmean," << fit.mean << "\ncv_percent," << fit.cv_percent
+     << "\nt_limit," << fit.t_limit << "\n";
+}
+
 Table read_design_table(const std::string& path, const std::string& response) {
   std::ifstream f(path);
   if (!f) throw sim::UserError(path + ": cannot open the design table");
   std::string line;
   std::getline(f, line);
-  std::vector<std::string> head;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) head.push_back(c);
-  }
+  const std::vector<std::string> head = split_csv(line);
   int ry = -1;
   std::vector<int> fx;
   Table t;
@@ -185,10 +209,7 @@ Table read_design_table(const std::string& path, const std::string& response) {
   while (std::getline(f, line)) {
     ++row;
     if (line.empty()) continue;
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    const std::vector<std::string> c = split_csv(line);
     try {
       std::vector<double> x;
       for (int k : fx) x.push_back(std::stod(c.at(k)));

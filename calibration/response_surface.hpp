@@ -51,6 +51,11 @@ struct Fit {
 Fit fit_response_surface(const std::vector<std::string>& factors, const std::vector<std::vector<double>>& X,
                          const std::vector<double>& y, ModelKind kind, bool curvature = true);
 
+// Writes <prefix>coefficients.csv (term,estimate,std_error,t), <prefix>anova.csv
+// (source,sum_of_squares,df,mean_square,F,p) and <prefix>statistics.csv (quantity,value), e.g.
+// prefix "out/" or "out/peak_".
+void write_fit_files(const Fit& fit, const std::string& prefix);
+
 // A CSV table of coded factor columns and a response column (a "run" column is ignored).
 struct Table {
   std::vector<std::string> factors;

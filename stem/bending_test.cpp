@@ -20,11 +20,8 @@ LabRig build_bending_rig(const LabSetup& setup) {
   const LoadingSpec& T = setup.test;
   if (!(B.span > 0 && B.span < setup.geometry.length))
     throw sim::UserError("bending span must be positive and shorter than the stem");
-  LabRig rig;
-  rig.sim = std::make_unique<sim::Simulation>();
+  LabRig rig = start_stem_rig(setup);
   sim::Simulation& s = *rig.sim;
-  s.settings = setup.solver;
-  rig.specimen = build_cylinder_specimen(s, setup.geometry, setup.materials, setup.bond);
   const double hl = setup.geometry.diameter;  // rods longer than the stem is wide
   const double rs = 0.5 * B.support_diameter, ri = 0.5 * B.indenter_diameter;
   const double zs = rig.specimen.z_min - rs;
@@ -40,8 +37,7 @@ LabRig build_bending_rig(const LabSetup& setup) {
     ind.origin = {0, 0, rig.specimen.z_max + T.gap - zmin};
   }
   rig.direction = -sim::Vec3::UnitZ();
-  ind.motion.velocity = T.speed * rig.direction;
-  ind.motion.ramp_time = T.ramp_time;
+  ind.motion = crosshead_motion(setup, rig.direction);
   rig.load_wall = s.add_wall(ind);
   rig.time_step = s.prepare();
   return rig;

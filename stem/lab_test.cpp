@@ -48,6 +48,21 @@ double LabRig::weight_along() const {
   return m * sim->settings.gravity.dot(direction);
 }
 
+LabRig start_stem_rig(const LabSetup& setup) {
+  LabRig rig;
+  rig.sim = std::make_unique<sim::Simulation>();
+  rig.sim->settings = setup.solver;
+  rig.specimen = build_cylinder_specimen(*rig.sim, setup.geometry, setup.materials, setup.bond);
+  return rig;
+}
+
+sim::PrescribedMotion crosshead_motion(const LabSetup& setup, const sim::Vec3& direction) {
+  sim::PrescribedMotion m;
+  m.velocity = setup.test.speed * direction;
+  m.ramp_time = setup.test.ramp_time;
+  return m;
+}
+
 LabRig build_rig(const LabSetup& setup) {
   if (!(setup.test.speed > 0)) throw sim::UserError("test speed must be positive");
   if (!(setup.test.max_displacement > 0)) throw sim::UserError("test max_displacement must be positive");

@@ -41,9 +41,7 @@ struct BendingFixture {
   std::shared_ptr<sim::TriangleMesh> indenter_mesh;
 };
 
-// Radial compression: a short segment lying between two flat steel plates; the upper one is
-// driven down (the load cell), the lower one holds.
-struct CompressionFixture {};
+// (Radial compression, a segment between two flat plates, has no settings of its own.)
 
 // Shear fracture: the stem lies on two steel support blocks with a slot between them; a
 // hold-down block above each support keeps the stem from lifting; a flat-edged steel blade
@@ -69,7 +67,6 @@ struct LabSetup {
   sim::SolverSettings solver;
   LoadingSpec test;
   BendingFixture bending;
-  CompressionFixture compression;
   ShearFixture shear;
   TensionFixture tension;
   double reference_peak = 0;       // N, physical mean
@@ -96,6 +93,11 @@ struct LabRig {
 };
 
 LabRig build_rig(const LabSetup& setup);
+
+// For the rig builders: a rig holding a simulation with the setup's solver settings and the
+// stem cylinder (setup.geometry) in it; and the crosshead's motion along `direction`.
+LabRig start_stem_rig(const LabSetup& setup);
+sim::PrescribedMotion crosshead_motion(const LabSetup& setup, const sim::Vec3& direction);
 
 struct RunOptions {
   std::string output_dir;  // empty: write nothing

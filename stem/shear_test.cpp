@@ -12,11 +12,8 @@ LabRig build_shear_rig(const LabSetup& setup) {
   const double slot_half = 0.5 * F.blade_thickness + F.clearance;
   if (2 * (slot_half + F.block_length) > setup.geometry.length + 1e-12)
     throw sim::UserError("shear fixture: the slot and the two blocks are longer than the stem");
-  LabRig rig;
-  rig.sim = std::make_unique<sim::Simulation>();
+  LabRig rig = start_stem_rig(setup);
   sim::Simulation& s = *rig.sim;
-  s.settings = setup.solver;
-  rig.specimen = build_cylinder_specimen(s, setup.geometry, setup.materials, setup.bond);
   const double zlo = rig.specimen.z_min, zhi = rig.specimen.z_max;
   const double bx = 0.5 * F.block_length, by = D, bz = D;  // blocks wider and deeper than the stem
   for (int side : {-1, 1}) {
@@ -28,8 +25,7 @@ LabRig build_shear_rig(const LabSetup& setup) {
   const double bh = 2 * D;  // blade height above its edge
   sim::Wall blade = box_wall("blade", {0, 0, zhi + setup.test.gap + bh}, {0.5 * F.blade_thickness, by, bh});
   rig.direction = -sim::Vec3::UnitZ();
-  blade.motion.velocity = setup.test.speed * rig.direction;
-  blade.motion.ramp_time = setup.test.ramp_time;
+  blade.motion = crosshead_motion(setup, rig.direction);
   rig.load_wall = s.add_wall(blade);
   rig.time_step = s.prepare();
   return rig;

@@ -81,8 +81,7 @@ LabRig build_tension_rig(const LabSetup& setup) {
     if (x > half - grip) right.particles.push_back(i);
   }
   rig.direction = sim::Vec3::UnitX();
-  right.motion.velocity = setup.test.speed * rig.direction;
-  right.motion.ramp_time = setup.test.ramp_time;
+  right.motion = crosshead_motion(setup, rig.direction);
   rig.reaction_clamps.push_back(s.add_clamp(left));
   rig.load_clamp = s.add_clamp(right);
   rig.time_step = s.prepare();

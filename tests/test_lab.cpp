@@ -59,7 +59,6 @@ TEST_CASE("Dog-bone generator: the neck diameter and fillet geometry asked for",
     const auto p = stem::pack_dogbone(d);
     const double h = d.pitch();
     double neck_outer = 0, max_outer = 0;
-    int neck_layer_count = -1;
     std::vector<int> per_layer(p.layers, 0);
     for (const auto& s : p.sites) {
       ++per_layer[s.layer];
@@ -75,10 +74,7 @@ TEST_CASE("Dog-bone generator: the neck diameter and fillet geometry asked for",
     CHECK(max_outer > rs - h);
     for (int L = 0; L < p.layers; ++L) {
       const double x = -0.5 * p.layers * h + (L + 0.5) * h;
-      if (std::abs(x) < 3e-3 - h) {
-        if (neck_layer_count < 0) neck_layer_count = per_layer[L];
-        CHECK(per_layer[L] == 1 + 3 * rings * (rings + 1));
-      }
+      if (std::abs(x) < 3e-3 - h) CHECK(per_layer[L] == 1 + 3 * rings * (rings + 1));
     }
   }
   d.shoulder_diameter = 1.0e-3;
