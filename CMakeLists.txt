@@ -25,6 +25,7 @@ find_package(tomlplusplus 3 REQUIRED CONFIG)              # tomlplusplus::tomlpl
 find_package(CLI11 2.1 REQUIRED CONFIG)                   # CLI11::CLI11
 find_package(OpenMP REQUIRED COMPONENTS CXX)              # OpenMP::OpenMP_CXX
 find_package(Boost 1.74 REQUIRED)                         # Boost::headers (Boost.Math distributions)
+find_package(NLopt 2.7 REQUIRED CONFIG)                   # NLopt::nlopt (joint calibration's optimiser)
 
 add_subdirectory(sim)
 add_subdirectory(stem)

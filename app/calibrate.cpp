@@ -19,6 +19,7 @@
 #define STEMCUT_SOURCE_DIR "."
 #endif
 
+#include "app/calibration_runs.hpp"
 #include "app/commands.hpp"
 #include "app/scenario_reader.hpp"
 #include "calibration/design.hpp"
@@ -32,15 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace calibration;
-
-// The factors of table1, by symbol, and the scenario key each one sets.
-const std::map<std::string, std::string> kFactorKeys = {
-    {"x1", "contact.stem_steel.restitution"},   {"x2", "contact.stem_steel.static_friction"},
-    {"x3", "contact.stem_steel.rolling_friction"}, {"x4", "contact.stem_stem.restitution"},
-    {"x5", "contact.stem_stem.static_friction"}, {"x6", "contact.stem_stem.rolling_friction"},
-    {"kn", "bond.normal_stiffness"},            {"ks", "bond.shear_stiffness"},
-    {"sigma_max", "bond.normal_strength"},      {"tau_max", "bond.shear_strength"},
-    {"Rb", "bond.disk_radius"}};
 
 struct Settings {
   std::string file, dir, scenario, factors_file, validate_scenarios, reference;
@@ -71,19 +63,6 @@ const Factor& factor(const Settings& s, const std::string& sym) {
   throw sim::UserError(s.factors_file + ": no factor '" + sym + "'");
 }
 
-void set_path(toml::table& t, const std::string& dotted, double v) {
-  toml::table* cur = &t;
-  std::stringstream ss(dotted);
-  std::string part, last;
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
-  for (size_t k = 0; k + 1 < parts.size(); ++k) {
-    if (!cur->contains(parts[k])) cur->insert(parts[k], toml::table{});
-    cur = (*cur)[parts[k]].as_table();
-  }
-  cur->insert_or_assign(parts.back(), v);
-}
-
 // summary.csv of a finished `stemcut run`: status complete, peak, slope.
 bool read_summary(const std::string& dir, RunResult& r) {
   std::ifstream f(dir + "/summary.csv");
@@ -103,21 +82,6 @@ bool read_summary(const std::string& dir, RunResult& r) {
   r.status = v["fractured"] == "1" ? "fractured" : "no fracture";
   r.ok = true;
   return true;
-}
-
-// This program's own path, for the child runs. Resolved once: if the file is replaced while a
-// calibration runs (a rebuild), /proc/self/exe then names the old, deleted file.
-std::string self_exe() {
-  static const std::string path = [] {
-    std::error_code ec;
-    std::string p = fs::read_symlink("/proc/self/exe", ec).string();
-    if (ec) throw sim::UserError("cannot find the stemcut executable (/proc/self/exe)");
-    const std::string deleted = " (deleted)";
-    if (p.size() > deleted.size() && p.compare(p.size() - deleted.size(), deleted.size(), deleted) == 0)
-      p.resize(p.size() - deleted.size());  // replaced on disk: the new file at the same path
-    return p;
-  }();
-  return path;
 }
 
 // Runs (or resumes) one stage: a scenario per design row, then fits of peak and slope.
@@ -140,7 +104,7 @@ bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Desig
     rr.values = fixed;
     for (size_t j = 0; j < st.factors.size(); ++j) rr.values[st.factors[j]] = factor(S, st.factors[j]).decode(d.runs[r][j]);
     toml::table t = base;
-    for (const auto& [sym, v] : rr.values) set_path(t, kFactorKeys.at(sym), v);
+    for (const auto& [sym, v] : rr.values) set_path(t, factor_keys().at(sym), v);
     t.insert_or_assign("run", toml::table{{"name", st.name + "_" + std::to_string(r + 1)},
                                           {"test", "three_point_bending"}});
     char id[24];
@@ -249,10 +213,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
   S.scenario = (here / r.string("calibrate.scenario", std::nullopt)).lexically_normal().string();
   S.factors_file = (here / r.string("calibrate.factors", std::nullopt)).lexically_normal().string();
   S.factors = read_factor_table(S.factors_file);
-  for (const auto& f : S.factors)
-    if (!kFactorKeys.count(f.symbol))
-      throw sim::UserError(S.factors_file + ": factor '" + f.symbol + "' is not one stemcut can set (x1..x6, kn, ks, "
-                           "sigma_max, tau_max, Rb)");
+  for (const auto& f : S.factors) check_factor_symbol(S.factors_file, f.symbol);
   S.surface_factors = r.integer("calibrate.surface_factors", 3, 3, 3);
   S.centre_points = r.integer("calibrate.centre_points", 3, 1, 20);
   S.jobs = a.jobs > 0 ? a.jobs : r.integer("calibrate.jobs", 2, 1, 256);
@@ -309,26 +270,13 @@ int cmd_calibrate(const CalibrateArgs& a) {
   for (size_t j = 0; j < S.strengths.size(); ++j) opt[S.strengths[j]] = factor(S, S.strengths[j]).decode(s2.coded[j]);
   // 4. the optimum as a parameter file, checked by a run of its own, then validated
   const std::string params = S.dir + "/calibrated.toml";
-  {
-    toml::table base = toml::parse_file(S.scenario);
-    toml::table p;
-    for (const char* t : {"material", "contact", "bond"})
-      if (base.contains(t)) p.insert(t, *base[t].as_table());
-    for (const auto& [sym, v] : opt) set_path(p, kFactorKeys.at(sym), v);
-    std::ofstream f(params);
-    f << "# stemcut calibrate (" << S.file << "): the optimum of the study's sequence on our bending test\n" << p << "\n";
-  }
+  write_parameter_file(params, S.scenario, opt,
+                       "# stemcut calibrate (" + S.file + "): the optimum of the study's sequence on our bending test\n");
   const std::string vdir = S.dir + "/validate";
-  std::vector<Job> v{{"validate", vdir, {self_exe(), "validate", "--parameters", params, "--scenarios",
-                                         S.validate_scenarios, "--reference", S.reference, "--out", vdir, "--threads",
-                                         std::to_string(std::max(1, S.threads_per_run * S.jobs))}}};
   // A validation counts only for the parameter set it validated (a changed optimum redoes it).
-  auto slurp = [](const std::string& path) {
-    std::ifstream f(path);
-    return f ? std::string(std::istreambuf_iterator<char>(f), {}) : std::string("\x01missing");
-  };
-  const std::string stamp = vdir + "/validated_parameters.toml";
-  auto vdone = [&](const Job&) { return fs::exists(vdir + "/validation.md") && slurp(stamp) == slurp(params); };
+  std::vector<Job> v{validation_job("validate", vdir, params, S.validate_scenarios, S.reference,
+                                    std::max(1, S.threads_per_run * S.jobs), true)};
+  auto vdone = [&](const Job&) { return validation_done(vdir, params); };
   if (!a.job_list.empty() && !vdone(v[0])) {
     write_job_list(a.job_list, v);
     std::printf("validation of the optimum written to %s; run it, then stemcut calibrate again for the report\n",
@@ -336,7 +284,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
     return 0;
   }
   const auto vo = run_jobs(v, 1, vdone, nullptr);
-  if (vo[0].exit_code == 0 && !vo[0].resumed) fs::copy_file(params, stamp, fs::copy_options::overwrite_existing);
+  if (vo[0].exit_code == 0 && !vo[0].resumed) stamp_validation(vdir, params);
   // the report
   std::ostringstream md;
   md << "# stemcut calibration report\n\nCalibration file: " << S.file << "; response: the bending test of "
@@ -359,7 +307,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
        << "/runs.csv; ANOVA: " << st->name << "/peak_anova.csv, slope_anova.csv.\n\n";
   }
   md << "## Optimum\n\n| factor | value |\n|---|---|\n";
-  for (const auto& [sym, val] : opt) md << "| " << sym << " (" << kFactorKeys.at(sym) << ") | " << val << " |\n";
+  for (const auto& [sym, val] : opt) md << "| " << sym << " (" << factor_keys().at(sym) << ") | " << val << " |\n";
   md << "\nPredicted at the optimum by the last surface: peak " << ccd.peak_fit.predict(s2.coded) << " N, slope "
      << ccd.slope_fit.predict(s2.coded) << " N/mm. Parameter file: calibrated.toml. Validation on the four tests: "
      << (vo[0].exit_code == 0 ? "validate/validation.md" : "FAILED (validate/job.log)") << ".\n";

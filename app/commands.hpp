@@ -41,7 +41,12 @@ struct CalibrateArgs {
   std::string file, out, job_list;
   int jobs = 0;
 };
+struct JointArgs {
+  std::string file, out, job_list;
+  int jobs = 0;
+};
 int cmd_calibrate(const CalibrateArgs& a);
+int cmd_joint(const JointArgs& a);
 int cmd_doe_fit(const DoeFitArgs& a);
 int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);

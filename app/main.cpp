@@ -42,6 +42,14 @@ int main(int argc, char** argv) {
   c_cal->add_option("--jobs", cal.jobs, "runs at a time (default: the file's calibrate.jobs)")->check(CLI::PositiveNumber);
   c_cal->add_option("--job-list", cal.job_list, "write the next stage's runs to this file (one command per line, for "
                                                  "GNU parallel or a Slurm array) instead of running them");
+  app::JointArgs joint;
+  auto* c_joint = cli.add_subcommand("joint", "joint calibration on all four lab tests (surrogates + NLopt), with "
+                                               "leave-one-test-out checks and the bending-only route beside it");
+  c_joint->add_option("file", joint.file, "joint calibration file (TOML), e.g. scenarios/joint.toml")->required();
+  c_joint->add_option("--out", joint.out, "output folder (default: out/joint); rerunning resumes");
+  c_joint->add_option("--jobs", joint.jobs, "validations at a time (default: the file's joint.jobs)")->check(CLI::PositiveNumber);
+  c_joint->add_option("--job-list", joint.job_list, "write the next stage's validations to this file (one command per "
+                                                     "line, for GNU parallel or a Slurm array) instead of running them");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
+    if (*c_joint) return app::cmd_joint(joint);
     if (*c_val) return app::cmd_validate(val);
     if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }

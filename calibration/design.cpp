@@ -2,12 +2,22 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "calibration/csv.hpp"
 #include "sim/types.hpp"
 
 namespace calibration {
+
+double Factor::decode(double coded) const {
+  if (log_scale) return std::exp(0.5 * (std::log(low) + std::log(high)) + coded * 0.5 * std::log(high / low));
+  return 0.5 * (low + high) + coded * 0.5 * (high - low);
+}
+double Factor::encode(double x) const {
+  if (log_scale) return (std::log(x) - 0.5 * (std::log(low) + std::log(high))) / (0.5 * std::log(high / low));
+  return (x - 0.5 * (low + high)) / (0.5 * (high - low));
+}
 
 std::vector<Factor> read_factor_table(const std::string& path) {
   std::ifstream f(path);
@@ -21,6 +31,9 @@ std::vector<Factor> read_factor_table(const std::string& path) {
     throw sim::UserError(path + ": column '" + name + "' missing (a factor table has symbol,name,low,medium,high)");
   };
   const size_t cs = col("symbol"), cn = col("name"), cl = col("low"), cm = col("medium"), ch = col("high");
+  size_t cscale = head.size();
+  for (size_t k = 0; k < head.size(); ++k)
+    if (head[k] == "scale") cscale = k;
   std::vector<Factor> out;
   int row = 1;
   while (std::getline(f, line)) {
@@ -37,9 +50,22 @@ std::vector<Factor> read_factor_table(const std::string& path) {
     } catch (const std::exception&) {
       throw sim::UserError(path + ":" + std::to_string(row) + ": expected symbol,name,low,medium,high with numbers");
     }
-    if (!(fa.low < fa.high)) throw sim::UserError(path + ":" + std::to_string(row) + ": low must be below high");
-    if (std::abs(fa.medium - 0.5 * (fa.low + fa.high)) > 1e-6 * (fa.high - fa.low))
-      throw sim::UserError(path + ":" + std::to_string(row) + ": medium must be the centre of low and high (coded 0)");
+    const std::string where = path + ":" + std::to_string(row) + ": ";
+    if (cscale < head.size()) {
+      const std::string sc = cscale < c.size() ? c[cscale] : "";
+      if (sc == "log") fa.log_scale = true;
+      else if (sc != "linear" && !sc.empty())
+        throw sim::UserError(where + "scale '" + sc + "' is not one of linear, log");
+    }
+    if (!(fa.low < fa.high)) throw sim::UserError(where + "low must be below high");
+    if (fa.log_scale) {
+      if (!(fa.low > 0)) throw sim::UserError(where + "a log-scale factor needs low > 0");
+      if (std::abs(fa.medium - std::sqrt(fa.low * fa.high)) > 1e-4 * fa.medium)
+        throw sim::UserError(where + "medium must be the geometric mean sqrt(low high) = " +
+                             std::to_string(std::sqrt(fa.low * fa.high)) + " of a log-scale factor (coded 0)");
+    } else if (std::abs(fa.medium - 0.5 * (fa.low + fa.high)) > 1e-6 * (fa.high - fa.low)) {
+      throw sim::UserError(where + "medium must be the centre of low and high (coded 0)");
+    }
     out.push_back(fa);
   }
   if (out.empty()) throw sim::UserError(path + ": no factor rows");
@@ -95,6 +121,34 @@ Design central_composite(const std::vector<std::string>& factors, double alpha, 
       row[j] = s;
       d.runs.push_back(row);
     }
+  for (int c = 0; c < centre_points; ++c) d.runs.push_back(std::vector<double>(k, 0.0));
+  return d;
+}
+
+Design two_level_factorial(const std::vector<std::string>& factors, int p, int centre_points) {
+  const int k = static_cast<int>(factors.size());
+  // generated columns as products of the free ones (0 = A, 1 = B, ...), by (k, p)
+  static const std::map<std::pair<int, int>, std::vector<std::vector<int>>> generators = {
+      {{3, 1}, {{0, 1}}},         {{4, 1}, {{0, 1, 2}}},       {{5, 1}, {{0, 1, 2, 3}}},
+      {{5, 2}, {{0, 1}, {0, 2}}}, {{6, 1}, {{0, 1, 2, 3, 4}}}, {{6, 2}, {{0, 1, 2}, {1, 2, 3}}},
+      {{6, 3}, {{0, 1}, {0, 2}, {1, 2}}}};
+  if (k < 1 || k > 8) throw sim::UserError("a two-level factorial takes 1 to 8 factors, got " + std::to_string(k));
+  if (p != 0 && !generators.count({k, p}))
+    throw sim::UserError("no standard 2^(" + std::to_string(k) + "-" + std::to_string(p) +
+                         ") fraction here (supported: 2^(3-1), 2^(4-1), 2^(5-1), 2^(5-2), 2^(6-1), 2^(6-2), 2^(6-3), and "
+                         "fraction 0, the full factorial)");
+  const int free = k - p;
+  Design d{factors, {}};
+  for (int r = 0; r < (1 << free); ++r) {
+    std::vector<double> row(k);
+    for (int j = 0; j < free; ++j) row[j] = (r >> (free - 1 - j)) & 1 ? 1.0 : -1.0;
+    for (int g = 0; g < p; ++g) {
+      double product = 1;
+      for (int j : generators.at({k, p})[g]) product *= row[j];
+      row[free + g] = product;
+    }
+    d.runs.push_back(row);
+  }
   for (int c = 0; c < centre_points; ++c) d.runs.push_back(std::vector<double>(k, 0.0));
   return d;
 }

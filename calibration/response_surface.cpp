@@ -17,12 +17,16 @@ std::vector<Term> model_terms(const std::vector<std::string>& f, ModelKind kind)
   std::vector<Term> t{{{}, "intercept"}};
   const int k = static_cast<int>(f.size());
   for (int i = 0; i < k; ++i) t.push_back({{i}, f[i]});
-  if (kind == ModelKind::quadratic) {
+  if (kind != ModelKind::linear)
     for (int i = 0; i < k; ++i)
       for (int j = i + 1; j < k; ++j) t.push_back({{i, j}, f[i] + "*" + f[j]});
+  if (kind == ModelKind::quadratic)
     for (int i = 0; i < k; ++i) t.push_back({{i, i}, f[i] + "^2"});
-  }
   return t;
+}
+
+const char* model_kind_name(ModelKind k) {
+  return k == ModelKind::linear ? "linear" : k == ModelKind::interaction ? "interaction" : "quadratic";
 }
 
 double Term::value(const std::vector<double>& x) const {
@@ -93,7 +97,7 @@ Fit fit_response_surface(const std::vector<std::string>& factors, const std::vec
   fit.p = static_cast<int>(fit.terms.size());
   if (fit.n <= fit.p)
     throw sim::UserError("the table has " + std::to_string(fit.n) + " runs; the " +
-                         (kind == ModelKind::linear ? std::string("linear") : std::string("quadratic")) + " model of " +
+                         std::string(model_kind_name(kind)) + " model of " +
                          std::to_string(factors.size()) + " factors needs more than " + std::to_string(fit.p));
   const Eigen::MatrixXd M = model_matrix(fit.terms, X);
   const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(yv.data(), fit.n);

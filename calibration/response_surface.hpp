@@ -12,7 +12,10 @@
 
 namespace calibration {
 
-enum class ModelKind { linear, quadratic };
+// linear: main effects; interaction: main effects and two-factor interactions (what a
+// two-level design estimates); quadratic: those and the squares.
+enum class ModelKind { linear, interaction, quadratic };
+const char* model_kind_name(ModelKind k);
 
 // A term: the product of the listed factor columns (empty = intercept; {i, i} = square), or
 // the curvature indicator of a two-level design with centre runs (1 at the centre, else 0).

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(cmake g++ make pkg-config
-      libbullet-dev libeigen3-dev libboost-dev libassimp-dev libfcl-dev libhdf5-dev hdf5-tools catch2
+      libbullet-dev libeigen3-dev libboost-dev libnlopt-dev libassimp-dev libfcl-dev libhdf5-dev hdf5-tools catch2
       libtomlplusplus-dev libcli11-dev python3-h5py python3-numpy python3-matplotlib)
 missing=()
 for p in "${PKGS[@]}"; do

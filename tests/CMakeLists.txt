@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -64,4 +64,15 @@ add_test(NAME cli.doe_missing_response_is_one_clear_error
 # stemcut calibrate on the reduced scenarios: the sequence, resume, a failed run, the job list.
 add_test(NAME cli.calibrate_reduced_resume_and_job_list
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/calibrate
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# stemcut joint on the reduced scenarios: design, surrogates, the optima simulated, resume,
+# a failed run excluded, the job list; and a weight on an unpublished slope is one clear error.
+add_test(NAME cli.joint_reduced_resume_and_job_list
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_joint.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/joint
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.joint_weight_on_unpublished_slope_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh
+          "joint_bad_weight.toml: weights.tension_slope: no physical slope is published for that test"
+          ${PROJECT_BINARY_DIR}/stemcut joint ${CMAKE_CURRENT_SOURCE_DIR}/data/joint_bad_weight.toml --out ${PROJECT_BINARY_DIR}/test_out/joint_bad
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,134 @@
+#include "app/calibration_runs.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "calibration/csv.hpp"
+#include "sim/types.hpp"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+const std::map<std::string, std::string>& factor_keys() {
+  static const std::map<std::string, std::string> keys = {
+      {"x1", "contact.stem_steel.restitution"},      {"x2", "contact.stem_steel.static_friction"},
+      {"x3", "contact.stem_steel.rolling_friction"}, {"x4", "contact.stem_stem.restitution"},
+      {"x5", "contact.stem_stem.static_friction"},   {"x6", "contact.stem_stem.rolling_friction"},
+      {"kn", "bond.normal_stiffness"},               {"ks", "bond.shear_stiffness"},
+      {"sigma_max", "bond.normal_strength"},         {"tau_max", "bond.shear_strength"},
+      {"Rb", "bond.disk_radius"}};
+  return keys;
+}
+
+void check_factor_symbol(const std::string& table, const std::string& symbol) {
+  if (!factor_keys().count(symbol))
+    throw sim::UserError(table + ": factor '" + symbol +
+                         "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb)");
+}
+
+void set_path(toml::table& t, const std::string& dotted, double v) {
+  toml::table* cur = &t;
+  std::stringstream ss(dotted);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    if (!cur->contains(parts[k])) cur->insert(parts[k], toml::table{});
+    cur = (*cur)[parts[k]].as_table();
+  }
+  cur->insert_or_assign(parts.back(), v);
+}
+
+void write_parameter_file(const std::string& path, const std::string& base_file, const std::map<std::string, double>& values,
+                          const std::string& header) {
+  toml::table base;
+  try {
+    base = toml::parse_file(base_file);
+  } catch (const toml::parse_error& e) {
+    throw sim::UserError(base_file + ": TOML syntax error: " + std::string(e.description()));
+  }
+  toml::table p;
+  for (const char* t : {"material", "contact", "bond"})
+    if (base.contains(t)) p.insert(t, *base[t].as_table());
+  for (const auto& [sym, v] : values) set_path(p, factor_keys().at(sym), v);
+  std::ofstream f(path);
+  f << header << p << "\n";
+  if (!f) throw sim::UserError(path + ": cannot write the parameter file");
+}
+
+std::string self_exe() {
+  // Resolved once: if the file is replaced while a calibration runs (a rebuild),
+  // /proc/self/exe then names the old, deleted file.
+  static const std::string path = [] {
+    std::error_code ec;
+    std::string p = fs::read_symlink("/proc/self/exe", ec).string();
+    if (ec) throw sim::UserError("cannot find the stemcut executable (/proc/self/exe)");
+    const std::string deleted = " (deleted)";
+    if (p.size() > deleted.size() && p.compare(p.size() - deleted.size(), deleted.size(), deleted) == 0)
+      p.resize(p.size() - deleted.size());  // replaced on disk: the new file at the same path
+    return p;
+  }();
+  return path;
+}
+
+calibration::Job validation_job(const std::string& id, const std::string& dir, const std::string& params,
+                                const std::string& scenarios, const std::string& reference, int threads, bool plots) {
+  calibration::Job j{id, dir, {self_exe(), "validate", "--parameters", params, "--scenarios", scenarios, "--reference",
+                               reference, "--out", dir, "--threads", std::to_string(threads)}};
+  if (!plots) j.argv.push_back("--no-plots");
+  return j;
+}
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return f ? std::string(std::istreambuf_iterator<char>(f), {}) : std::string("\x01missing");
+}
+}  // namespace
+
+bool validation_done(const std::string& dir, const std::string& params) {
+  return fs::exists(dir + "/validation.csv") && slurp(dir + "/validated_parameters.toml") == slurp(params);
+}
+
+void stamp_validation(const std::string& dir, const std::string& params) {
+  fs::copy_file(params, dir + "/validated_parameters.toml", fs::copy_options::overwrite_existing);
+}
+
+std::map<std::string, ValidatedTest> read_validation(const std::string& dir) {
+  const std::string path = dir + "/validation.csv";
+  std::ifstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot open (did the validation finish? see " + dir + "/job.log)");
+  std::string line;
+  std::getline(f, line);
+  const auto head = calibration::split_csv(line);
+  auto col = [&](const char* name) {
+    for (size_t k = 0; k < head.size(); ++k)
+      if (head[k] == name) return k;
+    throw sim::UserError(path + ": column '" + name + "' missing");
+  };
+  const size_t ct = col("test"), cp = col("physical_mean_N"), cs = col("simulated_N"), ce = col("error_pct"),
+               csl = col("simulated_slope_N_per_mm"), cps = col("physical_slope_N_per_mm"), cf = col("fractured");
+  std::map<std::string, ValidatedTest> out;
+  auto num = [](const std::string& s) { return s.empty() ? 0.0 : std::stod(s); };
+  while (std::getline(f, line)) {
+    if (line.empty()) continue;
+    const auto c = calibration::split_csv(line);
+    ValidatedTest v;
+    try {
+      v.physical = num(c.at(cp));
+      v.simulated = num(c.at(cs));
+      v.error_pct = num(c.at(ce));
+      v.slope = num(c.at(csl));
+      v.physical_slope = num(c.at(cps));
+      v.fractured = c.at(cf) == "1";
+    } catch (const std::exception&) {
+      throw sim::UserError(path + ": a row is not test,numbers...: " + line);
+    }
+    out[c.at(ct)] = v;
+  }
+  return out;
+}
+
+}  // namespace app

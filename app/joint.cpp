@@ -1,0 +1,417 @@
+// stemcut joint: one parameter set for the peaks and slopes of all four lab tests at once
+// (docs/calibration.md, "Joint calibration"). A two-level design of validation runs, a
+// surrogate per response (a fit of ln(response): power laws in the factors), NLopt on the
+// surrogates for the joint optimum and for each leave-one-test-out optimum, and every optimum
+// checked by the simulator itself, beside the bending-only route and the study's errors.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "app/calibration_runs.hpp"
+#include "app/commands.hpp"
+#include "app/scenario_reader.hpp"
+#include "calibration/csv.hpp"
+#include "calibration/design.hpp"
+#include "calibration/job_queue.hpp"
+#include "calibration/joint_fit.hpp"
+#include "calibration/response_surface.hpp"
+
+#ifndef STEMCUT_SOURCE_DIR
+#define STEMCUT_SOURCE_DIR "."
+#endif
+
+namespace app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace calibration;
+
+// The four tests as validate names them, and their short labels.
+const std::vector<std::pair<std::string, std::string>> kTests = {{"three_point_bending", "bending"},
+                                                                  {"radial_compression", "compression"},
+                                                                  {"axial_tension", "tension"},
+                                                                  {"shear_fracture", "shear"}};
+
+struct Settings {
+  std::string file, dir, factors_file, base, scenarios, reference, study_targets, bending_route;
+  std::vector<Factor> factors;
+  int fraction = 0, centre_points = 1, jobs = 2, threads_per_run = 1;
+  ModelKind model = ModelKind::linear;
+  std::map<std::string, double> weight;  // "bending peak", ..., "bending slope"
+};
+
+// A response of the design: a test's peak (N) or slope (N/mm).
+struct Response {
+  std::string test, label, quantity;  // three_point_bending, bending, peak|slope
+  std::string name() const { return label + " " + quantity; }
+  double of(const ValidatedTest& v) const { return quantity == "peak" ? v.simulated : v.slope; }
+  Fit fit;
+  int used = 0;
+};
+
+struct Point {  // a validated parameter set
+  std::string id, dir, params;
+  std::vector<double> coded;
+  std::map<std::string, double> values;
+  std::map<std::string, ValidatedTest> result;
+  bool ok = false;
+};
+
+std::map<std::string, double> decode(const Settings& S, const std::vector<double>& coded) {
+  std::map<std::string, double> v;
+  for (size_t j = 0; j < S.factors.size(); ++j) v[S.factors[j].symbol] = S.factors[j].decode(coded[j]);
+  return v;
+}
+
+Point make_point(const Settings& S, const std::string& id, const std::vector<double>& coded, const std::string& why) {
+  Point p;
+  p.id = id;
+  p.dir = S.dir + "/" + id;
+  p.coded = coded;
+  p.values = decode(S, coded);
+  fs::create_directories(p.dir);
+  p.params = p.dir + "/parameters.toml";
+  write_parameter_file(p.params, S.base, p.values,
+                       "# stemcut joint (" + S.file + "): " + why + "; the rest from " + S.base + "\n");
+  return p;
+}
+
+// Runs the points' validations (resuming finished ones); false when written as a job list.
+bool validate_points(const Settings& S, const JointArgs& a, std::vector<Point>& pts, const std::string& stage) {
+  std::vector<Job> jobs;
+  for (const auto& p : pts)
+    jobs.push_back(validation_job(p.id, p.dir, p.params, S.scenarios, S.reference, S.threads_per_run, false));
+  auto done = [&](const Job& j) {
+    for (const auto& p : pts)
+      if (p.dir == j.dir) return validation_done(p.dir, p.params);
+    return false;
+  };
+  if (!a.job_list.empty()) {
+    std::vector<Job> todo;
+    for (const auto& j : jobs)
+      if (!done(j)) todo.push_back(j);
+    if (!todo.empty()) {
+      write_job_list(a.job_list, todo);
+      std::printf("%s: %zu of %zu validations to do, written to %s (one shell command per line: e.g. `parallel -j N < "
+                  "%s`, or line $SLURM_ARRAY_TASK_ID of it in a Slurm array); run stemcut joint again afterwards to "
+                  "collect them and go on\n",
+                  stage.c_str(), todo.size(), jobs.size(), a.job_list.c_str(), a.job_list.c_str());
+      return false;
+    }
+  } else {
+    std::printf("%s: %zu validations of the four tests, %d at a time\n", stage.c_str(), jobs.size(), S.jobs);
+    std::fflush(stdout);
+    const auto outcomes = run_jobs(jobs, S.jobs, done, [&](const JobOutcome& o, int k, int n) {
+      std::printf("  [%d/%d] %s %s\n", k, n, o.id.c_str(),
+                  o.resumed ? "already done (resumed)"
+                  : o.exit_code == 0 ? "done"
+                                     : ("FAILED, exit " + std::to_string(o.exit_code) + ": see its job.log").c_str());
+      std::fflush(stdout);
+    });
+    for (size_t k = 0; k < pts.size(); ++k)
+      if (outcomes[k].exit_code == 0 && !outcomes[k].resumed) stamp_validation(pts[k].dir, pts[k].params);
+  }
+  for (auto& p : pts) {
+    p.ok = validation_done(p.dir, p.params);
+    if (p.ok) p.result = read_validation(p.dir);
+  }
+  return true;
+}
+
+double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// The study's errors (targets.csv: source_error_pct per test and quantity), in %.
+std::map<std::string, double> read_study_errors(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw sim::UserError(path + ": cannot open the study's targets");
+  std::string line;
+  std::getline(f, line);
+  const auto head = split_csv(line);
+  size_t ct = head.size(), cq = head.size(), ce = head.size();
+  for (size_t k = 0; k < head.size(); ++k) {
+    if (head[k] == "test") ct = k;
+    if (head[k] == "quantity") cq = k;
+    if (head[k] == "source_error_pct") ce = k;
+  }
+  if (ce == head.size() || ct == head.size() || cq == head.size())
+    throw sim::UserError(path + ": expected columns test, quantity, source_error_pct");
+  std::map<std::string, double> out;
+  while (std::getline(f, line)) {
+    const auto c = split_csv(line);
+    if (c.size() <= ce || c[ce].empty()) continue;
+    out[c[ct] + " " + (c[cq] == "linear_slope" ? "slope" : c[cq] == "peak_force" ? "peak" : c[cq])] = std::stod(c[ce]);
+  }
+  return out;
+}
+
+}  // namespace
+
+int cmd_joint(const JointArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenarioReader r(a.file);
+  Settings S;
+  S.file = a.file;
+  const fs::path here = fs::path(a.file).parent_path();
+  auto rel = [&](const std::string& p) { return (here / p).lexically_normal().string(); };
+  S.factors_file = rel(r.string("joint.factors", std::nullopt));
+  S.factors = read_factor_table(S.factors_file);
+  for (const auto& f : S.factors) check_factor_symbol(S.factors_file, f.symbol);
+  S.fraction = r.integer("joint.fraction", 0, 0, 3);
+  S.centre_points = r.integer("joint.centre_points", 1, 0, 10);
+  const std::string model = r.choice("joint.model", std::string("linear"), {"linear", "interaction"});
+  S.model = model == "linear" ? ModelKind::linear : ModelKind::interaction;
+  S.base = rel(r.string("joint.base_parameters", std::nullopt));
+  S.scenarios = rel(r.string("joint.scenarios", std::string(".")));
+  S.reference = rel(r.string("joint.reference", std::string("reference/table7_physical_tests.csv")));
+  S.study_targets = rel(r.string("joint.study_targets", std::string("reference/targets.csv")));
+  if (r.has("joint.bending_route")) S.bending_route = rel(r.string("joint.bending_route", std::nullopt));
+  S.jobs = a.jobs > 0 ? a.jobs : r.integer("joint.jobs", 2, 1, 256);
+  S.threads_per_run = r.integer("joint.threads_per_run", 1, 1, 256);
+  std::vector<Response> resp;
+  for (const auto& [test, label] : kTests)
+    for (const char* q : {"peak", "slope"}) resp.push_back({test, label, q, {}, 0});
+  for (const auto& re : resp)
+    S.weight[re.name()] = r.number("weights." + re.label + "_" + re.quantity,
+                                   re.quantity == "peak" || re.label == "bending" ? 1.0 : 0.0, Range::non_negative());
+  r.check_all_used();
+  for (const auto& [name, w] : S.weight)
+    if (w > 0 && name.find("slope") != std::string::npos && name != "bending slope")
+      throw sim::UserError(a.file + ": weights." + name.substr(0, name.find(' ')) +
+                           "_slope: no physical slope is published for that test (only bending's, from its modulus); "
+                           "allowed: 0");
+  S.dir = a.out.empty() ? "out/joint" : a.out;
+  fs::create_directories(S.dir);
+  std::vector<std::string> symbols;
+  for (const auto& f : S.factors) symbols.push_back(f.symbol);
+
+  // 1. the design: a validation (all four tests) per row
+  const Design d = two_level_factorial(symbols, S.fraction, S.centre_points);
+  std::vector<Point> design;
+  for (size_t k = 0; k < d.runs.size(); ++k) {
+    char id[32];
+    std::snprintf(id, sizeof id, "design/%03zu", k + 1);
+    design.push_back(make_point(S, id, d.runs[k], "design row " + std::to_string(k + 1)));
+  }
+  std::printf("joint: %zu factors, 2^(%zu-%d) design + %d centre run(s) = %zu parameter sets; surrogates: %s models of "
+              "ln(response)\n",
+              symbols.size(), symbols.size(), S.fraction, S.centre_points, d.runs.size(), model.c_str());
+  if (!validate_points(S, a, design, "design")) return 0;
+
+  // 2. the surrogates; a run that failed, or a test that did not fracture (its peak is then
+  // only the largest force within the travel), is left out of that response's fit
+  std::ostringstream excluded;
+  std::map<std::string, double> target;
+  for (auto& re : resp) {
+    std::vector<std::vector<double>> X;
+    std::vector<double> y;
+    for (const auto& p : design) {
+      if (!p.ok) continue;
+      const auto it = p.result.find(re.test);
+      if (it == p.result.end()) continue;
+      if (!it->second.fractured || !(re.of(it->second) > 0)) {
+        excluded << "- " << p.id << ": " << re.test << " did not fracture; left out of the " << re.name() << " fit\n";
+        continue;
+      }
+      const double phys = re.quantity == "peak" ? it->second.physical : it->second.physical_slope;
+      if (phys > 0) target[re.name()] = phys;
+      X.push_back(p.coded);
+      y.push_back(std::log(re.of(it->second)));
+    }
+    re.used = static_cast<int>(y.size());
+    if (y.size() <= model_terms(symbols, S.model).size())
+      throw sim::UserError("joint: only " + std::to_string(y.size()) + " usable runs for the " + re.name() +
+                           " surrogate, too few for the " + model + " model; see the design runs' job.log in " + S.dir +
+                           "/design");
+    re.fit = fit_response_surface(symbols, X, y, S.model, false);
+    fs::create_directories(S.dir + "/surrogates");
+    write_fit_files(re.fit, S.dir + "/surrogates/" + re.label + "_" + re.quantity + "_");
+  }
+  for (const auto& p : design)
+    if (!p.ok) excluded << "- " << p.id << ": the validation failed (excluded): " << p.dir << "/job.log\n";
+
+  // 3. the optima: all targets, then each test left out
+  auto targets_without = [&](const std::string& left_out) {
+    std::vector<JointTarget> t;
+    for (const auto& re : resp)
+      if (re.label != left_out && S.weight[re.name()] > 0) {
+        if (!target.count(re.name()))
+          throw sim::UserError("joint: no physical value for " + re.name() + " in the validations' tables");
+        t.push_back({re.name(), &re.fit, target[re.name()], S.weight[re.name()]});
+      }
+    return t;
+  };
+  struct Route {
+    std::string name, left_out;
+    std::vector<JointOptimum> optima;
+    Point point;
+  };
+  std::vector<Route> routes;
+  routes.push_back({"joint", "", {}, {}});
+  for (const auto& [test, label] : kTests) routes.push_back({"without_" + label, label, {}, {}});
+  std::vector<Point> verify;
+  for (auto& ro : routes) {
+    ro.optima = minimise_joint_misfit(targets_without(ro.left_out), static_cast<int>(symbols.size()));
+    ro.point = make_point(S, "routes/" + ro.name, ro.optima.front().coded,
+                          ro.left_out.empty() ? "the joint optimum (all four tests)"
+                                              : "the optimum without the " + ro.left_out + " test");
+    verify.push_back(ro.point);
+  }
+  if (!S.bending_route.empty()) {
+    Point b;
+    b.id = "routes/bending_only";
+    b.dir = S.dir + "/" + b.id;
+    fs::create_directories(b.dir);
+    b.params = b.dir + "/parameters.toml";
+    write_parameter_file(b.params, S.bending_route, {},
+                         "# stemcut joint (" + S.file + "): the bending-only route, from " + S.bending_route + "\n");
+    verify.push_back(b);
+  }
+  // 4. each optimum checked by the simulator
+  if (!validate_points(S, a, verify, "check of the optima")) return 0;
+  for (auto& ro : routes)
+    for (const auto& p : verify)
+      if (p.id == ro.point.id) ro.point = p;
+  const Point* bending_only = nullptr;
+  for (const auto& p : verify)
+    if (p.id == "routes/bending_only") bending_only = &p;
+
+  // 5. the report
+  const auto study = read_study_errors(S.study_targets);
+  std::ostringstream md, csv;
+  md << "# stemcut joint calibration\n\nFile: " << S.file << "; factors: " << S.factors_file << "; the rest of the "
+     << "parameters: " << S.base << ".\nDesign: 2^(" << symbols.size() << "-" << S.fraction << ") + " << S.centre_points
+     << " centre = " << design.size() << " validations; surrogates: " << model
+     << " fits of ln(response) in the coded factors; misfit J = sum w [ln(sim/phys)]^2 over";
+  for (const auto& re : resp)
+    if (S.weight[re.name()] > 0) md << " " << re.name() << " (w " << S.weight[re.name()] << ")";
+  md << "; optimiser NLopt BOBYQA from " << static_cast<int>(std::pow(3, symbols.size())) << " starts in the box.\n\n";
+  // the comparison table
+  auto err_of = [&](const Point& p, const Response& re) -> std::string {
+    if (!p.ok || !p.result.count(re.test)) return "failed";
+    const auto& v = p.result.at(re.test);
+    const double phys = re.quantity == "peak" ? v.physical : v.physical_slope;
+    if (!(phys > 0)) return fmt("%.4g N/mm", re.of(v));
+    return fmt("%+.1f %%", pct(re.of(v), phys)) + (v.fractured ? "" : " (no fracture)");
+  };
+  md << "## Errors against the physical tests (simulated by each route's parameter set)\n\n"
+     << "| response | physical | study | bending-only route | joint | left out: predicted by the other three |\n"
+     << "|---|---|---|---|---|---|\n";
+  csv << "response,physical,study_error_pct,bending_only_error_pct,joint_error_pct,left_out_error_pct\n";
+  for (const auto& re : resp) {
+    if (!target.count(re.name())) continue;
+    const std::string sk = re.test + " " + re.quantity;
+    const Route* lo = nullptr;
+    for (const auto& ro : routes)
+      if (ro.left_out == re.label) lo = &ro;
+    md << "| " << re.name() << " | " << fmt("%.2f", target[re.name()]) << (re.quantity == "peak" ? " N" : " N/mm")
+       << " | " << (study.count(sk) ? fmt("%.2f %%", study.at(sk)) : "") << " | "
+       << (bending_only ? err_of(*bending_only, re) : "not run") << " | " << err_of(routes[0].point, re) << " | "
+       << (lo ? err_of(lo->point, re) : "") << " |\n";
+    auto num = [&](const Point* p) -> std::string {
+      if (!p || !p->ok || !p->result.count(re.test)) return "";
+      return fmt("%.3f", pct(re.of(p->result.at(re.test)), target[re.name()]));
+    };
+    csv << re.name() << "," << target[re.name()] << "," << (study.count(sk) ? fmt("%.2f", study.at(sk)) : "") << ","
+        << num(bending_only) << "," << num(&routes[0].point) << "," << num(lo ? &lo->point : nullptr) << "\n";
+  }
+  md << "\nThe study's errors are its own model's on its own specimens (targets.csv), magnitudes only. "
+     << "Left out: the optimum fitted without that test, simulated, on the test it did not see.\n\n";
+  // the parameter sets
+  md << "## Parameter sets\n\n| route | J (surrogate) |";
+  for (const auto& s : symbols) md << " " << s << " |";
+  md << " at a bound of the box |\n|---|---|";
+  for (size_t k = 0; k < symbols.size(); ++k) md << "---|";
+  md << "---|\n";
+  for (const auto& ro : routes) {
+    md << "| " << ro.name << " | " << fmt("%.4g", ro.optima.front().misfit) << " |";
+    for (const auto& s : symbols) md << " " << fmt("%.4g", ro.point.values.at(s)) << " |";
+    std::string b;
+    for (int j : ro.optima.front().on_bound) b += (b.empty() ? "" : ", ") + symbols[j];
+    md << " " << (b.empty() ? "none" : b) << " |\n";
+  }
+  md << "\nParameter files: routes/<route>/parameters.toml. Distinct local optima of the joint misfit: "
+     << routes[0].optima.size() << " (routes/joint/optima.csv).\n\n";
+  {
+    std::ofstream o(S.dir + "/routes/joint/optima.csv");
+    o << "misfit";
+    for (const auto& s : symbols) o << "," << s;
+    o << "\n";
+    for (const auto& op : routes[0].optima) {
+      o << op.misfit;
+      for (size_t j = 0; j < symbols.size(); ++j) o << "," << S.factors[j].decode(op.coded[j]);
+      o << "\n";
+    }
+  }
+  // surrogate quality and its check at the optima
+  md << "## Surrogates\n\n| response | runs | R^2 | adjusted | predicted | at the joint optimum: surrogate / simulated |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& re : resp) {
+    std::string chk;
+    const Point& jp = routes[0].point;
+    if (jp.ok && jp.result.count(re.test))
+      chk = fmt("%.4g", std::exp(re.fit.predict(jp.coded))) + " / " + fmt("%.4g", re.of(jp.result.at(re.test)));
+    md << "| " << re.name() << " | " << re.used << " | " << fmt("%.4f", re.fit.r2) << " | " << fmt("%.4f", re.fit.adj_r2)
+       << " | " << fmt("%.4f", re.fit.pred_r2) << " | " << chk << " |\n";
+  }
+  md << "\n";
+  if (!excluded.str().empty()) md << "Excluded:\n" << excluded.str() << "\n";
+  // the ratios no parameter set moved: transverse over axial strength
+  md << "## What the parameter sets could not change\n\nPeak ratios over every validated set (design and optima), "
+     << "against the physical ratio:\n\n| ratio | physical | simulated min | simulated max |\n|---|---|---|---|\n";
+  std::vector<const Point*> all;
+  for (const auto& p : design) all.push_back(&p);
+  for (const auto& p : verify) all.push_back(&p);
+  for (const auto& [test, label] : kTests) {
+    if (label == "bending") continue;
+    double lo = 1e300, hi = -1e300, phys = 0;
+    for (const Point* p : all) {
+      if (!p->ok) continue;
+      const auto& b = p->result.at("three_point_bending");
+      const auto& t = p->result.at(test);
+      if (!b.fractured || !t.fractured) continue;
+      lo = std::min(lo, t.simulated / b.simulated);
+      hi = std::max(hi, t.simulated / b.simulated);
+      phys = t.physical / b.physical;
+    }
+    if (hi < lo) continue;
+    md << "| " << label << " / bending | " << fmt("%.3g", phys) << " | " << fmt("%.3g", lo) << " | " << fmt("%.3g", hi)
+       << " |\n";
+  }
+  // every validated set, for plots
+  {
+    std::ofstream o(S.dir + "/runs.csv");
+    o << "id";
+    for (const auto& s : symbols) o << "," << s;
+    for (const auto& re : resp) o << "," << re.label << "_" << re.quantity;
+    o << ",status\n";
+    for (const Point* p : all) {
+      o << p->id;
+      for (const auto& s : symbols) o << "," << (p->values.count(s) ? fmt("%.6g", p->values.at(s)) : "");
+      for (const auto& re : resp)
+        o << "," << (p->ok && p->result.count(re.test) ? fmt("%.6g", re.of(p->result.at(re.test))) : "");
+      o << "," << (p->ok ? "complete" : "failed") << "\n";
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  md << "\nWall time of this invocation: " << fmt("%.1f", wall) << " s. Tables: errors.csv, runs.csv, surrogates/.\n";
+  std::ofstream(S.dir + "/report.md") << md.str();
+  std::ofstream(S.dir + "/errors.csv") << csv.str();
+  std::printf("\n%s\nwrote %s/report.md, errors.csv, runs.csv\n", md.str().c_str(), S.dir.c_str());
+  bool all_ok = true;
+  for (const auto& p : verify) all_ok = all_ok && p.ok;
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace app
