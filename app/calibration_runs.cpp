@@ -1,5 +1,7 @@
 #include "app/calibration_runs.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -58,6 +60,16 @@ void write_parameter_file(const std::string& path, const std::string& base_file,
   if (!f) throw sim::UserError(path + ": cannot write the parameter file");
 }
 
+BendingTarget read_bending_target(ScenarioReader& r) {
+  BendingTarget t;
+  t.peak = r.quantity("target.peak_force", sim::Dim::force, std::nullopt, Range::positive());
+  t.modulus = r.quantity("target.elastic_modulus", sim::Dim::pressure, std::nullopt, Range::positive());
+  const double span = r.quantity("target.span", sim::Dim::length, 80e-3, Range::positive());
+  const double D = r.quantity("target.diameter", sim::Dim::length, 6e-3, Range::positive());
+  t.slope = 48 * t.modulus * (sim::kPi * std::pow(D, 4) / 64) / std::pow(span, 3);
+  return t;
+}
+
 std::string self_exe() {
   // Resolved once: if the file is replaced while a calibration runs (a rebuild),
   // /proc/self/exe then names the old, deleted file.
@@ -71,6 +83,80 @@ std::string self_exe() {
     return p;
   }();
   return path;
+}
+
+std::optional<std::vector<calibration::JobOutcome>> execute_jobs(const std::vector<calibration::Job>& jobs,
+                                                                 const std::function<bool(const calibration::Job&)>& done,
+                                                                 int parallel, const std::string& job_list,
+                                                                 const std::string& stage, const std::string& what,
+                                                                 const std::string& command) {
+  if (!job_list.empty()) {
+    std::vector<calibration::Job> todo;
+    for (const auto& j : jobs)
+      if (!done(j)) todo.push_back(j);
+    if (!todo.empty()) {
+      calibration::write_job_list(job_list, todo);
+      std::printf("%s: %zu of %zu %s to do, written to %s (one shell command per line: e.g. `parallel -j N < %s`, or "
+                  "line $SLURM_ARRAY_TASK_ID of it in a Slurm array); run stemcut %s again afterwards to collect them "
+                  "and go on\n",
+                  stage.c_str(), todo.size(), jobs.size(), what.c_str(), job_list.c_str(), job_list.c_str(),
+                  command.c_str());
+      return std::nullopt;
+    }
+  } else {
+    std::printf("%s: %zu %s, %d at a time\n", stage.c_str(), jobs.size(), what.c_str(), parallel);
+    std::fflush(stdout);
+  }
+  return calibration::run_jobs(jobs, parallel, done, [&](const calibration::JobOutcome& o, int k, int n) {
+    std::printf("  [%d/%d] %s %s\n", k, n, o.id.c_str(),
+                o.resumed            ? "already done (resumed)"
+                : o.exit_code == 0 ? "done"
+                                   : ("FAILED, exit " + std::to_string(o.exit_code) + ": see its job.log").c_str());
+    std::fflush(stdout);
+  });
+}
+
+toml::table parse_scenario(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw sim::UserError(path + ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+calibration::Job scenario_job(const std::string& id, const std::string& dir, const toml::table& base,
+                              const std::map<std::string, double>& values, const std::string& run_name,
+                              const std::string& header, int threads) {
+  toml::table t = base;
+  for (const auto& [sym, v] : values) set_path(t, factor_keys().at(sym), v);
+  if (!t.contains("run")) t.insert("run", toml::table{});
+  t["run"].as_table()->insert_or_assign("name", run_name);
+  fs::create_directories(dir);
+  std::ofstream f(dir + "/scenario.toml");
+  f << header << t << "\n";
+  if (!f) throw sim::UserError(dir + "/scenario.toml: cannot write");
+  return {id, dir, {self_exe(), "run", dir + "/scenario.toml", "--out", dir, "--threads", std::to_string(threads)}};
+}
+
+std::optional<RunSummary> read_run_summary(const std::string& dir) {
+  std::ifstream f(dir + "/summary.csv");
+  if (!f) return std::nullopt;
+  std::string line;
+  std::map<std::string, std::string> v;
+  while (std::getline(f, line)) {
+    const auto c = calibration::split_csv(line);
+    if (c.size() >= 2) v[c[0]] = c[1];
+  }
+  if (v["status"] != "complete") return std::nullopt;
+  RunSummary r;
+  try {
+    r.peak = std::stod(v["peak_force"]);
+    r.slope = std::stod(v["linear_slope"]) * 1e3;
+  } catch (const std::exception&) {
+    return std::nullopt;  // a damaged summary counts as not done
+  }
+  r.fractured = v["fractured"] == "1";
+  return r;
 }
 
 calibration::Job validation_job(const std::string& id, const std::string& dir, const std::string& params,

@@ -2,12 +2,15 @@
 // What stemcut calibrate and stemcut joint share: the factors a calibration can set and the
 // scenario keys they set, parameter files made from a base file, and `stemcut validate` as a
 // child run whose result counts only for the parameter set it validated.
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <toml++/toml.h>
 
+#include "app/scenario_reader.hpp"
 #include "calibration/job_queue.hpp"
 
 namespace app {
@@ -25,8 +28,38 @@ void set_path(toml::table& t, const std::string& dotted, double v);
 void write_parameter_file(const std::string& path, const std::string& base_file, const std::map<std::string, double>& values,
                           const std::string& header);
 
+// The physical bending targets of a calibration file's [target] table: the peak force and
+// the linear-phase slope 48 E J / S^3 (J = pi D^4 / 64) from the elastic modulus.
+struct BendingTarget {
+  double peak = 0, slope = 0, modulus = 0;  // N, N/m, Pa
+};
+BendingTarget read_bending_target(ScenarioReader& r);
+
 // This program's own path, for the child runs (survives a rebuild during a calibration).
 std::string self_exe();
+
+// Runs the jobs not yet done, `parallel` at a time, printing one line per finished job; or,
+// with a job list, writes those not done to it (one shell command per line) and returns
+// nullopt, saying how to go on (`command`: the stemcut subcommand to rerun). `what`: "runs".
+std::optional<std::vector<calibration::JobOutcome>> execute_jobs(const std::vector<calibration::Job>& jobs,
+                                                                 const std::function<bool(const calibration::Job&)>& done,
+                                                                 int parallel, const std::string& job_list,
+                                                                 const std::string& stage, const std::string& what,
+                                                                 const std::string& command);
+
+// A scenario run of a calibration: `base` (a parsed scenario) with the factors' values and
+// run.name set, written to dir/scenario.toml, and its `stemcut run` child.
+calibration::Job scenario_job(const std::string& id, const std::string& dir, const toml::table& base,
+                              const std::map<std::string, double>& values, const std::string& run_name,
+                              const std::string& header, int threads);
+toml::table parse_scenario(const std::string& path);
+
+// summary.csv of a finished `stemcut run` (status complete), else nullopt.
+struct RunSummary {
+  double peak = 0, slope = 0;  // N, N/m
+  bool fractured = false;
+};
+std::optional<RunSummary> read_run_summary(const std::string& dir);
 
 // A `stemcut validate` child run of one parameter file into `dir`, and whether its result is
 // there for exactly that parameter file (dir/validated_parameters.toml is the stamp; call

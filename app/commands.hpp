@@ -47,6 +47,11 @@ struct JointArgs {
 };
 int cmd_calibrate(const CalibrateArgs& a);
 int cmd_joint(const JointArgs& a);
+struct SweepArgs {
+  std::string file, out, job_list;
+  int jobs = 0;
+};
+int cmd_sweep(const SweepArgs& a);
 int cmd_doe_fit(const DoeFitArgs& a);
 int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);

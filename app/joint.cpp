@@ -92,31 +92,10 @@ bool validate_points(const Settings& S, const JointArgs& a, std::vector<Point>& 
       if (p.dir == j.dir) return validation_done(p.dir, p.params);
     return false;
   };
-  if (!a.job_list.empty()) {
-    std::vector<Job> todo;
-    for (const auto& j : jobs)
-      if (!done(j)) todo.push_back(j);
-    if (!todo.empty()) {
-      write_job_list(a.job_list, todo);
-      std::printf("%s: %zu of %zu validations to do, written to %s (one shell command per line: e.g. `parallel -j N < "
-                  "%s`, or line $SLURM_ARRAY_TASK_ID of it in a Slurm array); run stemcut joint again afterwards to "
-                  "collect them and go on\n",
-                  stage.c_str(), todo.size(), jobs.size(), a.job_list.c_str(), a.job_list.c_str());
-      return false;
-    }
-  } else {
-    std::printf("%s: %zu validations of the four tests, %d at a time\n", stage.c_str(), jobs.size(), S.jobs);
-    std::fflush(stdout);
-    const auto outcomes = run_jobs(jobs, S.jobs, done, [&](const JobOutcome& o, int k, int n) {
-      std::printf("  [%d/%d] %s %s\n", k, n, o.id.c_str(),
-                  o.resumed ? "already done (resumed)"
-                  : o.exit_code == 0 ? "done"
-                                     : ("FAILED, exit " + std::to_string(o.exit_code) + ": see its job.log").c_str());
-      std::fflush(stdout);
-    });
-    for (size_t k = 0; k < pts.size(); ++k)
-      if (outcomes[k].exit_code == 0 && !outcomes[k].resumed) stamp_validation(pts[k].dir, pts[k].params);
-  }
+  const auto outcomes = execute_jobs(jobs, done, S.jobs, a.job_list, stage, "validations of the four tests", "joint");
+  if (!outcomes) return false;
+  for (size_t k = 0; k < pts.size(); ++k)
+    if ((*outcomes)[k].exit_code == 0 && !(*outcomes)[k].resumed) stamp_validation(pts[k].dir, pts[k].params);
   for (auto& p : pts) {
     p.ok = validation_done(p.dir, p.params);
     if (p.ok) p.result = read_validation(p.dir);

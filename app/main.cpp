@@ -50,6 +50,12 @@ int main(int argc, char** argv) {
   c_joint->add_option("--jobs", joint.jobs, "validations at a time (default: the file's joint.jobs)")->check(CLI::PositiveNumber);
   c_joint->add_option("--job-list", joint.job_list, "write the next stage's validations to this file (one command per "
                                                      "line, for GNU parallel or a Slurm array) instead of running them");
+  app::SweepArgs sweep;
+  auto* c_sweep = cli.add_subcommand("sweep", "preliminary single-factor sweep of a test, to choose calibration ranges");
+  c_sweep->add_option("file", sweep.file, "sweep file (TOML), e.g. scenarios/sweep.toml")->required();
+  c_sweep->add_option("--out", sweep.out, "output folder (default: out/sweep); rerunning resumes");
+  c_sweep->add_option("--jobs", sweep.jobs, "runs at a time (default: the file's sweep.jobs)")->check(CLI::PositiveNumber);
+  c_sweep->add_option("--job-list", sweep.job_list, "write the runs to this file (one command per line) instead of running them");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -87,6 +93,7 @@ int main(int argc, char** argv) {
   try {
     if (*c_run) return app::cmd_run(run);
     if (*c_joint) return app::cmd_joint(joint);
+    if (*c_sweep) return app::cmd_sweep(sweep);
     if (*c_val) return app::cmd_validate(val);
     if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }

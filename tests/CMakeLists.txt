@@ -76,3 +76,8 @@ add_test(NAME cli.joint_weight_on_unpublished_slope_is_one_clear_error
           "joint_bad_weight.toml: weights.tension_slope: no physical slope is published for that test"
           ${PROJECT_BINARY_DIR}/stemcut joint ${CMAKE_CURRENT_SOURCE_DIR}/data/joint_bad_weight.toml --out ${PROJECT_BINARY_DIR}/test_out/joint_bad
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# stemcut sweep on the reduced bending test: every run, the table, the crossing of the target.
+add_test(NAME cli.sweep_reduced
+  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/sweep && ${PROJECT_BINARY_DIR}/stemcut sweep scenarios/tests/reduced/sweep.toml --out ${PROJECT_BINARY_DIR}/test_out/sweep && grep -q '^| sigma_max | 5e+07 .. 2e+08 | .* | 1.[0-9][0-9], .* | 1.[0-9]*e+08 |' ${PROJECT_BINARY_DIR}/test_out/sweep/report.md && test -s ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.png && test $(grep -c fractured ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.csv) -eq 6"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
