@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -41,7 +42,7 @@ const std::vector<std::pair<std::string, std::string>> kTests = {{"three_point_b
 struct Settings {
   std::string file, dir, factors_file, base, scenarios, reference, study_targets, bending_route;
   std::vector<Factor> factors;
-  int fraction = 0, centre_points = 1, jobs = 2, threads_per_run = 1;
+  int fraction = 0, centre_points = 1, jobs = 2, threads_per_run = 1, iterations = 1;
   ModelKind model = ModelKind::linear;
   std::map<std::string, double> weight;  // "bending peak", ..., "bending slope"
 };
@@ -149,6 +150,7 @@ int cmd_joint(const JointArgs& a) {
   for (const auto& f : S.factors) check_factor_symbol(S.factors_file, f.symbol);
   S.fraction = r.integer("joint.fraction", 0, 0, 3);
   S.centre_points = r.integer("joint.centre_points", 1, 0, 10);
+  S.iterations = r.integer("joint.iterations", 1, 1, 10);
   const std::string model = r.choice("joint.model", std::string("linear"), {"linear", "interaction"});
   S.model = model == "linear" ? ModelKind::linear : ModelKind::interaction;
   S.base = rel(r.string("joint.base_parameters", std::nullopt));
@@ -188,83 +190,106 @@ int cmd_joint(const JointArgs& a) {
               symbols.size(), symbols.size(), S.fraction, S.centre_points, d.runs.size(), model.c_str());
   if (!validate_points(S, a, design, "design")) return 0;
 
-  // 2. the surrogates; a run that failed, or a test that did not fracture (its peak is then
-  // only the largest force within the travel), is left out of that response's fit
-  std::ostringstream excluded;
-  std::map<std::string, double> target;
-  for (auto& re : resp) {
-    std::vector<std::vector<double>> X;
-    std::vector<double> y;
-    for (const auto& p : design) {
-      if (!p.ok) continue;
-      const auto it = p.result.find(re.test);
-      if (it == p.result.end()) continue;
-      if (!it->second.fractured || !(re.of(it->second) > 0)) {
-        excluded << "- " << p.id << ": " << re.test << " did not fracture; left out of the " << re.name() << " fit\n";
-        continue;
-      }
-      const double phys = re.quantity == "peak" ? it->second.physical : it->second.physical_slope;
-      if (phys > 0) target[re.name()] = phys;
-      X.push_back(p.coded);
-      y.push_back(std::log(re.of(it->second)));
-    }
-    re.used = static_cast<int>(y.size());
-    if (y.size() <= model_terms(symbols, S.model).size())
-      throw sim::UserError("joint: only " + std::to_string(y.size()) + " usable runs for the " + re.name() +
-                           " surrogate, too few for the " + model + " model; see the design runs' job.log in " + S.dir +
-                           "/design");
-    re.fit = fit_response_surface(symbols, X, y, S.model, false);
-    fs::create_directories(S.dir + "/surrogates");
-    write_fit_files(re.fit, S.dir + "/surrogates/" + re.label + "_" + re.quantity + "_");
-  }
-  for (const auto& p : design)
-    if (!p.ok) excluded << "- " << p.id << ": the validation failed (excluded): " << p.dir << "/job.log\n";
-
-  // 3. the optima: all targets, then each test left out
-  auto targets_without = [&](const std::string& left_out) {
-    std::vector<JointTarget> t;
-    for (const auto& re : resp)
-      if (re.label != left_out && S.weight[re.name()] > 0) {
-        if (!target.count(re.name()))
-          throw sim::UserError("joint: no physical value for " + re.name() + " in the validations' tables");
-        t.push_back({re.name(), &re.fit, target[re.name()], S.weight[re.name()]});
-      }
-    return t;
-  };
+  // 2-4, per iteration: the surrogates fitted to every validated set so far (the design, then
+  // also the optima already simulated), the optima on them, each simulated.
   struct Route {
     std::string name, left_out;
     std::vector<JointOptimum> optima;
     Point point;
   };
-  std::vector<Route> routes;
-  routes.push_back({"joint", "", {}, {}});
-  for (const auto& [test, label] : kTests) routes.push_back({"without_" + label, label, {}, {}});
-  std::vector<Point> verify;
-  for (auto& ro : routes) {
-    ro.optima = minimise_joint_misfit(targets_without(ro.left_out), static_cast<int>(symbols.size()));
-    ro.point = make_point(S, "routes/" + ro.name, ro.optima.front().coded,
-                          ro.left_out.empty() ? "the joint optimum (all four tests)"
-                                              : "the optimum without the " + ro.left_out + " test");
-    verify.push_back(ro.point);
+  struct Iteration {
+    std::vector<Route> routes;
+    std::map<std::string, double> predicted;  // the joint optimum's surrogate responses
+    size_t fitted = 0;                         // validated sets the surrogates were fitted to
+  };
+  std::vector<Iteration> history;
+  std::vector<Point> training = design, checked;
+  std::ostringstream excluded;
+  std::map<std::string, double> target;
+  Point bending_only;
+  for (int it = 1; it <= S.iterations; ++it) {
+    // a run that failed, or a test that did not fracture (its peak is then only the largest
+    // force within the travel), is left out of that response's fit
+    excluded.str("");
+    for (auto& re : resp) {
+      std::vector<std::vector<double>> X;
+      std::vector<double> y;
+      for (const auto& p : training) {
+        if (!p.ok) continue;
+        const auto f = p.result.find(re.test);
+        if (f == p.result.end()) continue;
+        if (!f->second.fractured || !(re.of(f->second) > 0)) {
+          excluded << "- " << p.id << ": " << re.test << " did not fracture; left out of the " << re.name() << " fit\n";
+          continue;
+        }
+        const double phys = re.quantity == "peak" ? f->second.physical : f->second.physical_slope;
+        if (phys > 0) target[re.name()] = phys;
+        X.push_back(p.coded);
+        y.push_back(std::log(re.of(f->second)));
+      }
+      re.used = static_cast<int>(y.size());
+      if (y.size() <= model_terms(symbols, S.model).size())
+        throw sim::UserError("joint: only " + std::to_string(y.size()) + " usable runs for the " + re.name() +
+                             " surrogate, too few for the " + model + " model; see the design runs' job.log in " +
+                             S.dir + "/design");
+      re.fit = fit_response_surface(symbols, X, y, S.model, false);
+      fs::create_directories(S.dir + "/surrogates");
+      write_fit_files(re.fit, S.dir + "/surrogates/" + re.label + "_" + re.quantity + "_");
+    }
+    for (const auto& p : training)
+      if (!p.ok) excluded << "- " << p.id << ": the validation failed (excluded): " << p.dir << "/job.log\n";
+    // the optima: all targets, then each test left out
+    auto targets_without = [&](const std::string& left_out) {
+      std::vector<JointTarget> t;
+      for (const auto& re : resp)
+        if (re.label != left_out && S.weight[re.name()] > 0) {
+          if (!target.count(re.name()))
+            throw sim::UserError("joint: no physical value for " + re.name() + " in the validations' tables");
+          t.push_back({re.name(), &re.fit, target[re.name()], S.weight[re.name()]});
+        }
+      return t;
+    };
+    Iteration iter;
+    iter.fitted = training.size();
+    iter.routes.push_back({"joint", "", {}, {}});
+    for (const auto& [test, label] : kTests) iter.routes.push_back({"without_" + label, label, {}, {}});
+    const std::string prefix = it == 1 ? "routes/" : "routes/iteration" + std::to_string(it) + "/";
+    std::vector<Point> verify;
+    for (auto& ro : iter.routes) {
+      ro.optima = minimise_joint_misfit(targets_without(ro.left_out), static_cast<int>(symbols.size()));
+      ro.point = make_point(S, prefix + ro.name, ro.optima.front().coded,
+                            (ro.left_out.empty() ? "the joint optimum (all four tests)"
+                                                 : "the optimum without the " + ro.left_out + " test") +
+                                std::string(", iteration ") + std::to_string(it));
+      verify.push_back(ro.point);
+    }
+    for (const auto& re : resp) iter.predicted[re.name()] = std::exp(re.fit.predict(iter.routes[0].point.coded));
+    if (it == 1 && !S.bending_route.empty()) {
+      bending_only.id = "routes/bending_only";
+      bending_only.dir = S.dir + "/" + bending_only.id;
+      fs::create_directories(bending_only.dir);
+      bending_only.params = bending_only.dir + "/parameters.toml";
+      write_parameter_file(bending_only.params, S.bending_route, {},
+                           "# stemcut joint (" + S.file + "): the bending-only route, from " + S.bending_route + "\n");
+      verify.push_back(bending_only);
+    }
+    // each optimum checked by the simulator
+    if (!validate_points(S, a, verify, "iteration " + std::to_string(it) + ": check of the optima")) return 0;
+    for (auto& ro : iter.routes)
+      for (const auto& p : verify)
+        if (p.id == ro.point.id) ro.point = p;
+    for (const auto& p : verify) {
+      if (p.id == bending_only.id) {
+        bending_only = p;
+        continue;
+      }
+      training.push_back(p);  // the next iteration's surrogates see where this one's optima led
+    }
+    checked.insert(checked.end(), verify.begin(), verify.end());
+    history.push_back(iter);
   }
-  if (!S.bending_route.empty()) {
-    Point b;
-    b.id = "routes/bending_only";
-    b.dir = S.dir + "/" + b.id;
-    fs::create_directories(b.dir);
-    b.params = b.dir + "/parameters.toml";
-    write_parameter_file(b.params, S.bending_route, {},
-                         "# stemcut joint (" + S.file + "): the bending-only route, from " + S.bending_route + "\n");
-    verify.push_back(b);
-  }
-  // 4. each optimum checked by the simulator
-  if (!validate_points(S, a, verify, "check of the optima")) return 0;
-  for (auto& ro : routes)
-    for (const auto& p : verify)
-      if (p.id == ro.point.id) ro.point = p;
-  const Point* bending_only = nullptr;
-  for (const auto& p : verify)
-    if (p.id == "routes/bending_only") bending_only = &p;
+  const std::vector<Route>& routes = history.back().routes;
+  const Point* bending_ptr = bending_only.ok ? &bending_only : nullptr;
 
   // 5. the report
   const auto study = read_study_errors(S.study_targets);
@@ -296,14 +321,14 @@ int cmd_joint(const JointArgs& a) {
       if (ro.left_out == re.label) lo = &ro;
     md << "| " << re.name() << " | " << fmt("%.2f", target[re.name()]) << (re.quantity == "peak" ? " N" : " N/mm")
        << " | " << (study.count(sk) ? fmt("%.2f %%", study.at(sk)) : "") << " | "
-       << (bending_only ? err_of(*bending_only, re) : "not run") << " | " << err_of(routes[0].point, re) << " | "
+       << (bending_ptr ? err_of(*bending_ptr, re) : "not run") << " | " << err_of(routes[0].point, re) << " | "
        << (lo ? err_of(lo->point, re) : "") << " |\n";
     auto num = [&](const Point* p) -> std::string {
       if (!p || !p->ok || !p->result.count(re.test)) return "";
       return fmt("%.3f", pct(re.of(p->result.at(re.test)), target[re.name()]));
     };
     csv << re.name() << "," << target[re.name()] << "," << (study.count(sk) ? fmt("%.2f", study.at(sk)) : "") << ","
-        << num(bending_only) << "," << num(&routes[0].point) << "," << num(lo ? &lo->point : nullptr) << "\n";
+        << num(bending_ptr) << "," << num(&routes[0].point) << "," << num(lo ? &lo->point : nullptr) << "\n";
   }
   md << "\nThe study's errors are its own model's on its own specimens (targets.csv), magnitudes only. "
      << "Left out: the optimum fitted without that test, simulated, on the test it did not see.\n\n";
@@ -320,10 +345,11 @@ int cmd_joint(const JointArgs& a) {
     for (int j : ro.optima.front().on_bound) b += (b.empty() ? "" : ", ") + symbols[j];
     md << " " << (b.empty() ? "none" : b) << " |\n";
   }
-  md << "\nParameter files: routes/<route>/parameters.toml. Distinct local optima of the joint misfit: "
-     << routes[0].optima.size() << " (routes/joint/optima.csv).\n\n";
+  const std::string last = routes[0].point.id.substr(0, routes[0].point.id.rfind('/'));
+  md << "\nParameter files: " << last << "/<route>/parameters.toml. Distinct local optima of the joint misfit: "
+     << routes[0].optima.size() << " (" << routes[0].point.id << "/optima.csv).\n\n";
   {
-    std::ofstream o(S.dir + "/routes/joint/optima.csv");
+    std::ofstream o(S.dir + "/" + routes[0].point.id + "/optima.csv");
     o << "misfit";
     for (const auto& s : symbols) o << "," << s;
     o << "\n";
@@ -333,6 +359,29 @@ int cmd_joint(const JointArgs& a) {
       o << "\n";
     }
   }
+  // how the joint optimum moved, iteration by iteration: the surrogate's errors and the simulator's
+  md << "## The joint route, iteration by iteration (surrogate / simulated error)\n\n| iteration | sets given to the fits |";
+  for (const auto& re : resp)
+    if (S.weight[re.name()] > 0) md << " " << re.name() << " |";
+  md << "\n|---|---|";
+  for (const auto& re : resp)
+    if (S.weight[re.name()] > 0) md << "---|";
+  md << "\n";
+  for (size_t it = 0; it < history.size(); ++it) {
+    const Point& jp = history[it].routes[0].point;
+    md << "| " << it + 1 << " | " << history[it].fitted << " |";
+    for (const auto& re : resp) {
+      if (!(S.weight[re.name()] > 0)) continue;
+      const double pred = pct(history[it].predicted.at(re.name()), target[re.name()]);
+      md << " " << fmt("%+.1f %%", pred) << " / "
+         << (jp.ok && jp.result.count(re.test) ? fmt("%+.1f %%", pct(re.of(jp.result.at(re.test)), target[re.name()]))
+                                               : std::string("failed"))
+         << " |";
+    }
+    md << "\n";
+  }
+  md << "\nEach iteration refits the surrogates to every validated set so far (the design and the optima "
+     << "simulated before), so the next optimum is sought where the last ones led.\n\n";
   // surrogate quality and its check at the optima
   md << "## Surrogates\n\n| response | runs | R^2 | adjusted | predicted | at the joint optimum: surrogate / simulated |\n"
      << "|---|---|---|---|---|---|\n";
@@ -351,7 +400,7 @@ int cmd_joint(const JointArgs& a) {
      << "against the physical ratio:\n\n| ratio | physical | simulated min | simulated max |\n|---|---|---|---|\n";
   std::vector<const Point*> all;
   for (const auto& p : design) all.push_back(&p);
-  for (const auto& p : verify) all.push_back(&p);
+  for (const auto& p : checked) all.push_back(&p);
   for (const auto& [test, label] : kTests) {
     if (label == "bending") continue;
     double lo = 1e300, hi = -1e300, phys = 0;
@@ -384,12 +433,18 @@ int cmd_joint(const JointArgs& a) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  md << "\nWall time of this invocation: " << fmt("%.1f", wall) << " s. Tables: errors.csv, runs.csv, surrogates/.\n";
+  md << "\nWall time of this invocation: " << fmt("%.1f", wall) << " s. Tables: errors.csv, runs.csv, surrogates/; plot: errors.png.\n";
   std::ofstream(S.dir + "/report.md") << md.str();
   std::ofstream(S.dir + "/errors.csv") << csv.str();
   std::printf("\n%s\nwrote %s/report.md, errors.csv, runs.csv\n", md.str().c_str(), S.dir.c_str());
+  std::fflush(stdout);  // our lines before the script's
+  const std::string plot = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_joint.py\" \"" + S.dir + "\"";
+  if (std::system(plot.c_str()) != 0) {
+    std::fprintf(stderr, "stemcut: error: the joint calibration's plot was not drawn (%s failed)\n", plot.c_str());
+    return 1;
+  }
   bool all_ok = true;
-  for (const auto& p : verify) all_ok = all_ok && p.ok;
+  for (const auto& p : checked) all_ok = all_ok && p.ok;
   return all_ok ? 0 : 1;
 }
 
