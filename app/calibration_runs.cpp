@@ -167,15 +167,14 @@ calibration::Job validation_job(const std::string& id, const std::string& dir, c
   return j;
 }
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  return f ? std::string(std::istreambuf_iterator<char>(f), {}) : std::string("\x01missing");
-}
-}  // namespace
-
 bool validation_done(const std::string& dir, const std::string& params) {
-  return fs::exists(dir + "/validation.csv") && slurp(dir + "/validated_parameters.toml") == slurp(params);
+  // the same parameters, whatever the comments say (the values, not the file's text)
+  if (!fs::exists(dir + "/validation.csv")) return false;
+  try {
+    return toml::parse_file(dir + "/validated_parameters.toml") == toml::parse_file(params);
+  } catch (const std::exception&) {
+    return false;  // no stamp, or an unreadable one: not validated
+  }
 }
 
 void stamp_validation(const std::string& dir, const std::string& params) {

@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "machine/cutter_mesh.hpp"
 
 #include <omp.h>
 
@@ -186,6 +187,45 @@ int cmd_mesh_cylinder(const MeshArgs& a) {
   sim::write_obj(*m, a.out, unit, c.str());
   std::printf("wrote %s: %zu vertices, %zu triangles, coordinates in %s\n", a.out.c_str(), m->vertices().size(),
               m->triangles().size(), a.unit.c_str());
+  return 0;
+}
+
+int cmd_mesh_cutter(const CutterMeshArgs& a) {
+  auto q = [](const std::string& opt, const std::string& v) {
+    try {
+      return sim::parse_quantity(v, sim::Dim::length);
+    } catch (const std::invalid_argument& e) {
+      throw sim::UserError("--" + opt + " " + v + ": " + e.what());
+    }
+  };
+  double unit = 0;
+  try {
+    unit = sim::unit_factor(a.unit, sim::Dim::length);
+  } catch (const std::invalid_argument& e) {
+    throw sim::UserError("--unit " + a.unit + ": " + e.what());
+  }
+  machine::CutterSpec c;
+  c.diameter = q("diameter", a.diameter);
+  c.thickness = q("thickness", a.thickness);
+  c.bore_diameter = q("bore", a.bore);
+  c.edge_land = q("edge-land", a.edge_land);
+  c.tooth_depth = q("tooth-depth", a.tooth_depth);
+  c.max_edge_length = q("max-edge", a.max_edge);
+  c.bevel_angle = a.bevel_angle;
+  c.double_bevel = a.double_bevel;
+  c.teeth = a.teeth;
+  const auto m = machine::make_cutter_mesh(c);
+  std::ostringstream cmt;
+  cmt << "stemcut mesh cutter --diameter \"" << a.diameter << "\" --thickness \"" << a.thickness << "\" --bore \""
+      << a.bore << "\" --bevel-angle " << a.bevel_angle << (a.double_bevel ? " --double-bevel" : "") << " --edge-land \""
+      << a.edge_land << "\" --teeth " << a.teeth << " --tooth-depth \"" << a.tooth_depth << "\" --max-edge \""
+      << a.max_edge << "\" --unit " << a.unit << "; axis z, centred at the origin, flat face at z = -thickness/2"
+      << (a.double_bevel ? " (double bevel: both faces ground)" : ", bevel on the +z face") << "; units: " << a.unit;
+  sim::write_obj(*m, a.out, unit, cmt.str());
+  std::printf("wrote %s: %zu vertices, %zu triangles, bevel width %.3f mm, enclosed volume %.4g m^3, open edges %d; "
+              "coordinates in %s\n",
+              a.out.c_str(), m->vertices().size(), m->triangles().size(), machine::bevel_width(c) * 1e3,
+              sim::enclosed_volume(*m), sim::open_edge_count(*m), a.unit.c_str());
   return 0;
 }
 

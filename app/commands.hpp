@@ -18,6 +18,14 @@ struct MeshArgs {
   std::string diameter, length, unit = "mm", out;
   int segments = 72;
 };
+struct CutterMeshArgs {
+  std::string diameter = "400 mm", thickness = "3 mm", bore = "30 mm", edge_land = "0.05 mm", tooth_depth = "0 mm",
+              max_edge = "0.5 mm", unit = "mm", out;
+  double bevel_angle = 25;  // degrees
+  bool double_bevel = false;
+  int teeth = 0;
+};
+int cmd_mesh_cutter(const CutterMeshArgs& a);
 struct ValidateArgs {
   std::string parameters;            // a parameter file replacing [material], [contact], [bond]
   std::string scenarios = "scenarios";  // folder of the four lab-test scenarios

@@ -417,6 +417,37 @@ int cmd_joint(const JointArgs& a) {
     md << "| " << label << " / bending | " << fmt("%.3g", phys) << " | " << fmt("%.3g", lo) << " | " << fmt("%.3g", hi)
        << " |\n";
   }
+  // the ratios move together: the sets that come nearest the physical transverse ratios, with
+  // what they do to the others (the sum of the squared log errors of the three ratios, best first)
+  std::vector<std::pair<double, const Point*>> nearest;
+  std::map<std::string, double> phys_ratio;
+  for (const Point* p : all) {
+    if (!p->ok) continue;
+    const auto& b = p->result.at("three_point_bending");
+    double e = 0;
+    bool ok = b.fractured;
+    for (const auto& [test, label] : kTests) {
+      if (label == "bending") continue;
+      const auto& t = p->result.at(test);
+      ok = ok && t.fractured;
+      phys_ratio[label] = t.physical / b.physical;
+      const double le = std::log((t.simulated / b.simulated) / phys_ratio[label]);
+      e += le * le;
+    }
+    if (ok) nearest.push_back({e, p});
+  }
+  std::sort(nearest.begin(), nearest.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  md << "\nThe validated sets nearest all three physical ratios at once (sum of squared log errors), best first:\n\n"
+     << "| set | compression / bending | tension / bending | shear / bending |\n|---|---|---|---|\n| physical | "
+     << fmt("%.3g", phys_ratio["compression"]) << " | " << fmt("%.3g", phys_ratio["tension"]) << " | "
+     << fmt("%.3g", phys_ratio["shear"]) << " |\n";
+  for (size_t k = 0; k < std::min<size_t>(4, nearest.size()); ++k) {
+    const Point* p = nearest[k].second;
+    const double b = p->result.at("three_point_bending").simulated;
+    md << "| " << p->id << " | " << fmt("%.3g", p->result.at("radial_compression").simulated / b) << " | "
+       << fmt("%.3g", p->result.at("axial_tension").simulated / b) << " | "
+       << fmt("%.3g", p->result.at("shear_fracture").simulated / b) << " |\n";
+  }
   // every validated set, for plots
   {
     std::ofstream o(S.dir + "/runs.csv");

@@ -89,6 +89,20 @@ int main(int argc, char** argv) {
   c_cyl->add_option("--segments", mesh.segments, "facets round the circumference")->check(CLI::Range(3, 100000));
   c_cyl->add_option("--unit", mesh.unit, "length unit of the file's coordinates (m, cm, mm)");
   c_cyl->add_option("--out", mesh.out, "output .obj file")->required();
+  app::CutterMeshArgs cut;
+  auto* c_cut = c_mesh->add_subcommand("cutter", "the circular cutter: a disc about z, flat face at -z, bevelled edge, "
+                                                 "optional teeth");
+  c_cut->add_option("--diameter", cut.diameter, "outer diameter (default \"400 mm\")");
+  c_cut->add_option("--thickness", cut.thickness, "body thickness (default \"3 mm\")");
+  c_cut->add_option("--bore", cut.bore, "arbor hole diameter (default \"30 mm\")");
+  c_cut->add_option("--bevel-angle", cut.bevel_angle, "degrees between bevel and flat face (default 25)");
+  c_cut->add_flag("--double-bevel", cut.double_bevel, "grind both faces (tip at mid-thickness)");
+  c_cut->add_option("--edge-land", cut.edge_land, "thickness of the tip (default \"0.05 mm\")");
+  c_cut->add_option("--teeth", cut.teeth, "number of teeth (default 0: a plain edge)")->check(CLI::NonNegativeNumber);
+  c_cut->add_option("--tooth-depth", cut.tooth_depth, "radial depth of each tooth's gullet");
+  c_cut->add_option("--max-edge", cut.max_edge, "longest rim segment (default \"0.5 mm\": the particle radius)");
+  c_cut->add_option("--unit", cut.unit, "length unit of the file's coordinates (m, cm, mm)");
+  c_cut->add_option("--out", cut.out, "output .obj file")->required();
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
@@ -100,6 +114,7 @@ int main(int argc, char** argv) {
     if (*c_des) return app::cmd_doe_design(ddes);
     if (*c_bench) return app::cmd_bench(bench);
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
+    if (*c_cut) return app::cmd_mesh_cutter(cut);
   } catch (const sim::UserError& e) {
     std::fprintf(stderr, "stemcut: error: %s\n", e.what());
     return 2;

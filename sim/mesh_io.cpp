@@ -8,7 +8,7 @@
 
 namespace sim {
 
-std::shared_ptr<TriangleMesh> load_mesh(const std::string& path, double length_unit) {
+std::shared_ptr<TriangleMesh> load_mesh(const std::string& path, double length_unit, bool closed_solid) {
   if (!std::filesystem::exists(path)) throw UserError("mesh file '" + path + "' does not exist");
   Assimp::Importer imp;
   // STL carries per-face normals that keep vertices apart; drop them so shared corners weld.
@@ -31,7 +31,17 @@ std::shared_ptr<TriangleMesh> load_mesh(const std::string& path, double length_u
     }
   }
   if (t.empty()) throw UserError("mesh file '" + path + "' contains no triangles");
-  return std::make_shared<TriangleMesh>(std::move(v), std::move(t), path);
+  auto mesh = std::make_shared<TriangleMesh>(std::move(v), std::move(t), path);
+  if (closed_solid) {
+    const int open = open_edge_count(*mesh);
+    if (open > 0)
+      throw UserError("mesh file '" + path + "' has " + std::to_string(open) +
+                      " open or non-manifold edges; a closed solid is needed here (every edge shared by two "
+                      "triangles, wound consistently)");
+    if (!(enclosed_volume(*mesh) > 0))
+      throw UserError("mesh file '" + path + "' is wound inside out (its enclosed volume is negative); flip its faces");
+  }
+  return mesh;
 }
 
 }  // namespace sim

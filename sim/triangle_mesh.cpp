@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <iomanip>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -193,6 +194,27 @@ std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, i
     t.push_back({c0 + 1, a1, b1});  // cap at +h (normal +y)
   }
   return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "cylinder");
+}
+
+int open_edge_count(const TriangleMesh& mesh) {
+  // directed edge (a, b) -> how often; a closed, consistently wound surface has each once,
+  // and its reverse once
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : mesh.triangles())
+    for (int e = 0; e < 3; ++e) ++directed[{f[e], f[(e + 1) % 3]}];
+  int open = 0;
+  for (const auto& [ab, n] : directed) {
+    const auto rev = directed.find({ab.second, ab.first});
+    if (n != 1 || rev == directed.end() || rev->second != 1) ++open;
+  }
+  return open;
+}
+
+double enclosed_volume(const TriangleMesh& mesh) {
+  double v = 0;
+  const auto& p = mesh.vertices();
+  for (const auto& f : mesh.triangles()) v += p[f[0]].dot(p[f[1]].cross(p[f[2]]));
+  return v / 6.0;
 }
 
 void write_obj(const TriangleMesh& mesh, const std::string& path, double length_unit,

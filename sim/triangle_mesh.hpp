@@ -70,6 +70,12 @@ namespace sim {
 std::shared_ptr<TriangleMesh> make_box_mesh(const Vec3& half_extents);
 
 std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, int segments);
+// Edges that do not join exactly two triangles running along them in opposite directions:
+// 0 for a closed, consistently wound surface (a solid); open or non-manifold edges count.
+int open_edge_count(const TriangleMesh& mesh);
+// The volume enclosed (divergence theorem), m^3: positive for outward winding.
+double enclosed_volume(const TriangleMesh& mesh);
+
 // Writes the mesh as Wavefront OBJ, coordinates divided by `length_unit` (1e-3: millimetres).
 void write_obj(const TriangleMesh& mesh, const std::string& path, double length_unit,
                const std::string& comment);

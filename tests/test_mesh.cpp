@@ -118,3 +118,19 @@ TEST_CASE("Mesh files: missing, unreadable and empty files are clear errors nami
   CHECK(m->vertices().size() == 4);
   CHECK(m->vertices()[2].x() == Approx(1e-3));
 }
+
+TEST_CASE("Mesh files that must be solids: open edges and inside-out winding are clear errors", "[mesh][input]") {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string open = dir + "/stemcut_mesh_open_square.obj";
+  { std::ofstream(open) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n"; }
+  CHECK_NOTHROW(sim::load_mesh(open, 1e-3));  // a surface is fine where a surface will do
+  CHECK_THROWS_WITH(sim::load_mesh(open, 1e-3, true), Catch::Contains(open) && Catch::Contains("4 open"));
+  // a tetrahedron, wound outward, then inside out
+  const std::string tet = dir + "/stemcut_mesh_tet.obj", inv = dir + "/stemcut_mesh_tet_inverted.obj";
+  { std::ofstream(tet) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"; }
+  { std::ofstream(inv) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 2 4 3\nf 1 3 4\n"; }
+  const auto m = sim::load_mesh(tet, 1.0, true);
+  CHECK(sim::open_edge_count(*m) == 0);
+  CHECK(sim::enclosed_volume(*m) == Approx(1.0 / 6.0));
+  CHECK_THROWS_WITH(sim::load_mesh(inv, 1.0, true), Catch::Contains(inv) && Catch::Contains("inside out"));
+}
