@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "machine/cutter_mesh.hpp"
+#include "sim/mesh_io.hpp"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -63,4 +64,11 @@ TEST_CASE("Cutter mesh: a double bevel is symmetric; teeth cut the rim and leave
   b = {};
   b.teeth = 10;
   CHECK_THROWS_WITH(machine::make_cutter_mesh(b), Catch::Contains("tooth_depth"));
+}
+
+TEST_CASE("The committed cutter mesh loads through assimp as a closed solid of the generator's volume", "[machine][cutter]") {
+  const auto m = sim::load_mesh("meshes/cutter_d400_t3_bevel25.obj", 1e-3, true);
+  const auto g = machine::make_cutter_mesh(machine::CutterSpec{});
+  CHECK(m->triangles().size() == g->triangles().size());
+  CHECK(sim::enclosed_volume(*m) == Approx(sim::enclosed_volume(*g)).epsilon(1e-6));  // assimp reads floats
 }
