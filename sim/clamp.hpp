@@ -15,6 +15,7 @@ struct Clamp {
   std::string name;
   std::vector<int> particles;  // indices
   PrescribedMotion motion;     // translation only (motion.angular must be zero)
+  bool external_motion = false;  // velocity set from outside each step (a coupled body of machine/)
   Vec3 velocity = Vec3::Zero();      // m/s, in the last step
   Vec3 displacement = Vec3::Zero();  // m, since the start
   Vec3 force = Vec3::Zero();         // N, on the clamp from the specimen, last step

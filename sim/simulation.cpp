@@ -30,7 +30,7 @@ int Simulation::add_clamp(Clamp c) {
 // The clamped particles move at the clamp's mid-step velocity (the drift then uses it).
 void Simulation::drive_clamps() {
   for (auto& c : clamps) {
-    c.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
+    if (!c.external_motion) c.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
     c.displacement += c.velocity * dt;
     for (int p : c.particles) {
       state.v[p] = c.velocity;
