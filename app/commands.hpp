@@ -44,6 +44,7 @@ struct DoeDesignArgs {
   std::string kind, factors, out, alpha = "rotatable";
   std::vector<std::string> only;
   int centre_points = 3;
+  int fraction = 0;  // ff: p of the 2^(k-p) fraction
 };
 struct CalibrateArgs {
   std::string file, out, job_list;

@@ -83,13 +83,14 @@ int cmd_doe_design(const DoeDesignArgs& a) {
   Design d;
   if (a.kind == "pb") d = plackett_burman(names, a.centre_points);
   else if (a.kind == "bbd") d = box_behnken(names, a.centre_points);
+  else if (a.kind == "ff") d = two_level_factorial(names, a.fraction, a.centre_points);
   else if (a.kind == "ccd") {
     double alpha = 1.0;
     if (a.alpha == "rotatable") alpha = rotatable_alpha(static_cast<int>(names.size()));
     else if (a.alpha != "face") throw sim::UserError("--alpha " + a.alpha + ": allowed: rotatable, face");
     d = central_composite(names, alpha, a.centre_points);
   } else {
-    throw sim::UserError("doe design " + a.kind + ": allowed: pb, bbd, ccd");
+    throw sim::UserError("doe design " + a.kind + ": allowed: pb, bbd, ccd, ff");
   }
   std::FILE* out = a.out.empty() ? stdout : std::fopen(a.out.c_str(), "w");
   if (!out) throw sim::UserError(a.out + ": cannot write");

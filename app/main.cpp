@@ -67,9 +67,12 @@ int main(int argc, char** argv) {
   c_fit->add_option("--out", dfit.out, "write coefficients.csv, anova.csv, statistics.csv here");
   auto* o_target = c_fit->add_option("--target", dfit.target, "also find the coded settings that give this response");
   c_fit->add_option("--box", dfit.box, "half width of the coded search box for --target (default 1)");
-  auto* c_des = c_doe->add_subcommand("design", "a design table to run: pb, bbd or ccd");
-  c_des->add_option("kind", ddes.kind, "pb (Plackett-Burman, 12 runs), bbd (Box-Behnken, 3 factors), ccd (central composite)")->required();
-  c_des->add_option("--factors", ddes.factors, "factor table CSV: symbol,name,low,medium,high")->required();
+  auto* c_des = c_doe->add_subcommand("design", "a design table to run: pb, bbd, ccd or ff");
+  c_des->add_option("kind", ddes.kind, "pb (Plackett-Burman, 12 runs), bbd (Box-Behnken, 3 factors), ccd (central "
+                                       "composite), ff (two-level factorial)")->required();
+  c_des->add_option("--fraction", ddes.fraction, "ff: p of the 2^(k-p) fraction (default 0, the full factorial)")
+      ->check(CLI::Range(0, 3));
+  c_des->add_option("--factors", ddes.factors, "factor table CSV: symbol,name,low,medium,high[,scale]")->required();
   c_des->add_option("--only", ddes.only, "use only these factor symbols (default: all)");
   c_des->add_option("--centre-points", ddes.centre_points, "centre runs (default 3)")->check(CLI::Range(0, 100));
   c_des->add_option("--alpha", ddes.alpha, "ccd axial distance: rotatable (default) or face");
