@@ -103,6 +103,11 @@ void Bench::set_cutter_speed(double omega) {
   sig_.motor_omega = omega * belt_.ratio();
 }
 
+void Bench::set_carriage_speed(double v) {
+  w_->carriage->setLinearVelocity(w_->feed * v);
+  sig_.carriage_speed = v;
+}
+
 void Bench::step(const BodyLoad& on_cutter, const BodyLoad& on_carriage) {
   World& w = *w_;
   const double dt = spec_.step;
@@ -120,10 +125,11 @@ void Bench::step(const BodyLoad& on_cutter, const BodyLoad& on_carriage) {
   const double vd = spec_.feed_ramp > 0 && t_mid < spec_.feed_ramp
                         ? spec_.feed_speed * 0.5 * (1 - std::cos(sim::kPi * t_mid / spec_.feed_ramp))
                         : spec_.feed_speed;
-  drive_position_ += vd * dt;
+  // the sensor's stretch at the start of the step (drive and carriage alike), then the drive moves on
   const double xc = (w.carriage->getCenterOfMassPosition() - bt(spec_.carriage_start)).dot(w.feed);
   const double vc = w.carriage->getLinearVelocity().dot(w.feed);
   const double Fs = spec_.sensor_stiffness * (drive_position_ - xc) + spec_.sensor_damping * (vd - vc);
+  drive_position_ += vd * dt;
   w.carriage->applyCentralForce(w.feed * Fs + bt(on_carriage.force));
   w.carriage->applyTorque(bt(on_carriage.torque));  // carried by the rails
   w.world.stepSimulation(dt, 0);  // one step of exactly dt (no internal sub-stepping)

@@ -73,6 +73,8 @@ class Bench {
   // Starts the cutter (and the motor, through the belt ratio) at this speed, e.g. a run that
   // begins at the operating speed rather than from rest.
   void set_cutter_speed(double omega);
+  // Starts the carriage moving along the feed at this speed (the sensor unstretched).
+  void set_carriage_speed(double v);
   BodyState cutter() const;
   BodyState carriage() const;
   const BenchSignals& signals() const { return sig_; }
