@@ -1,8 +1,8 @@
 // (Hidden from the default run, [.]: 30 s until the cutter mesh has compact face triangles;
 // run it with: stemcut_tests "[cutting]".)
 // A short coupled cutting run on a thin stem: the cutter, driven through the belt and spinning
-// at 600 rpm, cuts through the stem as the carriage feeds it; the bonds that break lie at the
-// cut plane; the sensor records the resistance; the cutter slows under load.
+// at 600 rpm, meets the stem as the carriage feeds it: bonds break, the sensor records a
+// resistance, and the cutter slows under load. (Where the bonds break is not checked yet.)
 #include <catch2/catch.hpp>
 #include <cmath>
 
