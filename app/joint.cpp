@@ -363,12 +363,20 @@ int cmd_joint(const JointArgs& a) {
   md << "## The joint route, iteration by iteration (surrogate / simulated error)\n\n| iteration | sets given to the fits |";
   for (const auto& re : resp)
     if (S.weight[re.name()] > 0) md << " " << re.name() << " |";
-  md << "\n|---|---|";
+  md << " J surrogate / simulated |\n|---|---|";
   for (const auto& re : resp)
     if (S.weight[re.name()] > 0) md << "---|";
-  md << "\n";
+  md << "---|\n";
   for (size_t it = 0; it < history.size(); ++it) {
     const Point& jp = history[it].routes[0].point;
+    double J_sim = 0;
+    bool all = jp.ok;
+    for (const auto& re : resp) {
+      if (!(S.weight[re.name()] > 0)) continue;
+      if (!jp.ok || !jp.result.count(re.test)) { all = false; continue; }
+      const double le = std::log(re.of(jp.result.at(re.test)) / target[re.name()]);
+      J_sim += S.weight[re.name()] * le * le;
+    }
     md << "| " << it + 1 << " | " << history[it].fitted << " |";
     for (const auto& re : resp) {
       if (!(S.weight[re.name()] > 0)) continue;
@@ -378,7 +386,8 @@ int cmd_joint(const JointArgs& a) {
                                                : std::string("failed"))
          << " |";
     }
-    md << "\n";
+    md << " " << fmt("%.3f", history[it].routes[0].optima.front().misfit) << " / "
+       << (all ? fmt("%.3f", J_sim) : std::string("failed")) << " |\n";
   }
   md << "\nEach iteration refits the surrogates to every validated set so far (the design and the optima "
      << "simulated before), so the next optimum is sought where the last ones led.\n\n";
