@@ -1,5 +1,6 @@
 #include "machine/cutter_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ std::shared_ptr<sim::TriangleMesh> make_cutter_mesh(const CutterSpec& s) {
   if (!(s.edge_land >= 0 && s.edge_land < s.thickness)) bad("edge_land must be >= 0 and below the thickness");
   if (s.teeth < 0 || (s.teeth > 0 && !(s.tooth_depth > 0))) bad("teeth need a tooth_depth > 0");
   if (!(s.max_edge_length > 0)) bad("max_edge_length must be > 0");
+  if (!(s.face_growth > 1)) bad("face_growth must be > 1");
+  if (!(s.fine_depth >= 0)) bad("fine_depth must be >= 0");
   const double R = 0.5 * s.diameter, rb = 0.5 * s.bore_diameter, h = 0.5 * s.thickness;
   const double bw = bevel_width(s);
   if (!(rb > 0) || !(rb < R - bw - s.tooth_depth))
@@ -44,6 +47,34 @@ std::shared_ptr<sim::TriangleMesh> make_cutter_mesh(const CutterSpec& s) {
       prof.erase(prof.begin() + static_cast<long>(k) + 1);
     else
       ++k;
+  // Rings on the two faces, from where each face meets the edge in to `fine_depth`, the first
+  // max_edge_length wide and each next one face_growth times wider: the triangles near the rim,
+  // where the stem touches, are then compact. (A sliver from the bore to the rim has a bounding
+  // box that every query near the rim overlaps; the slivers left, from the last ring to the
+  // bore, have boxes that end inside that ring and so never meet a query near the rim.)
+  auto rings = [&](double r_out) {
+    std::vector<double> r;
+    double w = s.max_edge_length, x = r_out - w;
+    while (x > rb + 0.5 * w && r_out - x <= s.fine_depth) {
+      r.push_back(x);
+      w *= s.face_growth;
+      x -= w;
+    }
+    return r;
+  };
+  {
+    std::vector<P> fine;
+    for (size_t k = 0; k < prof.size(); ++k) {
+      const P a = prof[k], b = prof[(k + 1) % prof.size()];
+      fine.push_back(a);
+      const bool face = a.z == b.z && std::abs(a.z) == h && a.r != b.r;
+      if (!face) continue;
+      std::vector<double> r = rings(std::max(a.r, b.r));
+      if (a.r < b.r) std::reverse(r.begin(), r.end());  // keep the profile's order
+      for (double x : r) fine.push_back({x, a.z, false});
+    }
+    prof = fine;
+  }
   int n = std::max(3, static_cast<int>(std::ceil(2 * sim::kPi * R / s.max_edge_length)));
   if (s.teeth > 0) n = (n + s.teeth - 1) / s.teeth * s.teeth;  // every tooth alike, its tip on a vertex
   const int np = static_cast<int>(prof.size());
@@ -59,7 +90,10 @@ std::shared_ptr<sim::TriangleMesh> make_cutter_mesh(const CutterSpec& s) {
       drop = s.tooth_depth * static_cast<double>(k % per) / per;
     }
     for (const auto& p : prof) {
-      const double r = p.edge ? p.r - drop : p.r;
+      // the teeth move the edge in by `drop`, and the face rings by a share that falls to 0 at
+      // the bore, so that every ring stays inside the next
+      const double r_edge_in = R - bw;
+      const double r = p.edge ? p.r - drop : p.r - drop * std::max(0.0, (p.r - rb) / (r_edge_in - rb));
       v.emplace_back(r * std::cos(a), r * std::sin(a), p.z);
     }
   }

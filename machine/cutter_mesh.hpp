@@ -22,6 +22,8 @@ struct CutterSpec {
   int teeth = 0;                  // 0 = a plain edge
   double tooth_depth = 0;         // m, radial, of each tooth's gullet
   double max_edge_length = 0.5e-3;  // m, of the rim's segments: the particle scale
+  double face_growth = 2.0;       // width ratio of successive rings on the faces, from the edge in
+  double fine_depth = 12e-3;      // m, how far in from the edge the faces have rings (the stem's reach)
 };
 
 // Throws sim::UserError naming the offending parameter when the spec is not a solid.

@@ -1,6 +1,7 @@
 // The cutter mesh generator: a closed solid of the right volume, the bevel where the spec puts
 // it (flat face straight to the tip, the land at the tip), teeth cut into the rim only.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "machine/cutter_mesh.hpp"
@@ -22,15 +23,25 @@ TEST_CASE("Cutter mesh: closed, outward, and its volume is the disc's less the b
   CHECK(sim::enclosed_volume(*m) == Approx(V).epsilon(1e-5));  // the polygon's chord error is ~1e-6
   // the rim is resolved at the particle scale: segments of at most 0.5 mm
   double zmax_at_tip = -1, r_max = 0;
+  int rim = 0;  // vertices of the rim's corner on the flat face: one per segment
   for (const auto& p : m->vertices()) {
     const double r = std::hypot(p.x(), p.y());
     r_max = std::max(r_max, r);
     if (r > R - 1e-9) zmax_at_tip = std::max(zmax_at_tip, p.z());
+    if (r > R - 1e-9 && std::abs(p.z() + 0.5 * t) < 1e-12) ++rim;
   }
   CHECK(r_max == Approx(R));
   CHECK(zmax_at_tip == Approx(-0.5 * t + land));  // single bevel: tip on the flat face side
-  const double segment = 2 * R * std::sin(kPi / (m->vertices().size() / 5));
-  CHECK(segment <= 0.5e-3);
+  CHECK(2 * R * std::sin(kPi / rim) <= 0.5e-3);
+  // near the rim, where the stem touches, the faces' triangles are compact: none longer than
+  // 8 mm within 12 mm of the edge (a sliver to the bore would make every query there slow)
+  double longest = 0;
+  for (const auto& f : m->triangles()) {
+    const auto &a = m->vertices()[f[0]], &b = m->vertices()[f[1]], &c = m->vertices()[f[2]];
+    if (std::min({std::hypot(a.x(), a.y()), std::hypot(b.x(), b.y()), std::hypot(c.x(), c.y())}) < R - bw - 12e-3) continue;
+    longest = std::max({longest, (a - b).norm(), (b - c).norm(), (c - a).norm()});
+  }
+  CHECK(longest <= 8e-3);  // the bevel's slant (6.98 mm) is the longest there
 }
 
 TEST_CASE("Cutter mesh: a double bevel is symmetric; teeth cut the rim and leave the body", "[machine][cutter]") {
@@ -40,20 +51,26 @@ TEST_CASE("Cutter mesh: a double bevel is symmetric; teeth cut the rim and leave
   s.tooth_depth = 4e-3;
   const auto m = machine::make_cutter_mesh(s);
   CHECK(sim::open_edge_count(*m) == 0);
-  double zlo = 1, zhi = -1, rmin_face = 1;
+  double zlo = 1, zhi = -1, tip_min = 1, tip_max = 0;
+  int tips = 0;
   for (const auto& p : m->vertices()) {
     const double r = std::hypot(p.x(), p.y());
     if (r > 0.2 - 1e-9) {
       zlo = std::min(zlo, p.z());
       zhi = std::max(zhi, p.z());
     }
-    if (std::abs(std::abs(p.z()) - 1.5e-3) < 1e-12 && r > 0.1) rmin_face = std::min(rmin_face, r);
+    if (std::abs(p.z()) <= 0.025e-3 + 1e-12) {  // the tip's two rings (the land, centred)
+      tip_min = std::min(tip_min, r);
+      tip_max = std::max(tip_max, r);
+      ++tips;
+    }
   }
-  CHECK(zlo == Approx(-0.025e-3));  // the land, centred
+  CHECK(zlo == Approx(-0.025e-3));
   CHECK(zhi == Approx(0.025e-3));
-  // the faces' outer ring drops by at most the tooth depth below where the bevel starts
-  CHECK(rmin_face >= 0.2 - machine::bevel_width(s) - 4e-3 - 1e-9);
-  CHECK(rmin_face < 0.2 - machine::bevel_width(s) - 3.5e-3);
+  // the teeth: every tooth's tip at full radius, its gullet down by the depth (less one segment)
+  const int per = tips / 2 / 40;
+  CHECK(tip_max == Approx(0.2).epsilon(1e-12));
+  CHECK(tip_min == Approx(0.2 - 4e-3 * (per - 1) / per).epsilon(1e-9));
   // bad specs are one clear error naming the parameter
   machine::CutterSpec b;
   b.bevel_angle = 95;
