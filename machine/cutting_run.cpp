@@ -18,7 +18,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const 
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
-  const stem::SpecimenInfo info = stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
+  stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
   // the clamp: every sphere of the stubble end, riding with the carriage
   sim::Clamp clamp;
   clamp.name = "fixture";
@@ -82,7 +82,6 @@ CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const 
     if (done) break;
   }
   res.broken_bonds = static_cast<long>(s.total_breaks);
-  (void)info;
   return res;
 }
 
