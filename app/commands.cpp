@@ -132,9 +132,66 @@ void install_signal_handlers() {
   std::signal(SIGTERM, on_signal);
 }
 
+namespace {
+
+// A cutting scenario on the bench: the stem fed into the spinning cutter (docs/machine.md).
+int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::string& name) {
+  machine::CuttingSetup setup = read_cutting_setup(reader);
+  const double reference = reader.quantity("reference.peak_force", sim::Dim::force, 0.0, Range::non_negative());
+  reader.check_all_used();
+  if (a.rate_check) throw sim::UserError(a.file + ": --rate-check is for the lab tests, not for a cutting run");
+  if (a.threads > 0) setup.solver.threads = a.threads;
+  const std::string dir = a.out.empty() ? "out/" + name : a.out;
+  std::filesystem::create_directories(dir);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::printf("[%s] cutting: stem %.2f mm x %.1f mm, cutter %s face to the stubble, %.0f rpm, feed %.3g m/s, "
+              "radial angle %.2f deg\n",
+              name.c_str(), setup.geometry.diameter * 1e3, setup.geometry.length * 1e3,
+              setup.flat_face_to_stubble ? "flat" : "bevelled", setup.cutter_speed, setup.bench.feed_speed,
+              setup.radial_angle * 180 / sim::kPi);
+  std::fflush(stdout);
+  double next_print = 0;
+  const machine::CuttingResult r = machine::run_cutting(setup, [&](const machine::CuttingSample& c) {
+    if (c.time < next_print) return;
+    next_print = c.time + 1e-3;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[%s] t = %.2f ms  travel %.3f mm  sensor %.2f N  on cutter %.2f N  cutter %.1f rpm  bonds %ld  "
+                "elapsed %.0f s\n",
+                name.c_str(), c.time * 1e3, c.travel * 1e3, c.sensor_force, c.force_on_cutter, c.cutter_rpm,
+                c.intact_bonds, el);
+    std::fflush(stdout);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ofstream csv(dir + "/curve.csv");
+  csv << "time_s,travel_m,sensor_force_N,force_on_cutter_N,cutter_rpm,motor_torque_Nm,belt_force_N,carriage_speed_m_per_s,"
+         "intact_bonds\n";
+  for (const auto& c : r.samples)
+    csv << c.time << "," << c.travel << "," << c.sensor_force << "," << c.force_on_cutter << "," << c.cutter_rpm << ","
+        << c.motor_torque << "," << c.belt_force << "," << c.carriage_speed << "," << c.intact_bonds << "\n";
+  const double rs = 0.5 * setup.geometry.diameter;
+  const double tau = r.peak_force / (sim::kPi * rs * rs);
+  std::printf("[%s] peak cutting force (sensor) %.2f N at %.3f mm travel; tau = F/(pi r^2) = %.3f MPa",
+              name.c_str(), r.peak_force, r.travel_at_peak * 1e3, tau * 1e-6);
+  if (reference > 0) std::printf("; physical %.2f N, error %+.1f %%", reference, 100 * (r.peak_force - reference) / reference);
+  std::printf("\n[%s] %d spheres, %ld of %ld bonds broken, slowest cutter %.2f rpm; DEM dt %.3g s x %d sub-steps per "
+              "Bullet step %.3g s; %.1f s wall\n",
+              name.c_str(), r.particles, r.broken_bonds, r.initial_bonds, r.min_cutter_rpm, r.dem_dt, r.substeps,
+              setup.bench.step, wall);
+  std::ofstream sum(dir + "/summary.csv");
+  sum << "quantity,value,unit\nstatus,complete,\npeak_force," << r.peak_force << ",N\ntravel_at_peak," << r.travel_at_peak
+      << ",m\nshear_stress," << tau << ",Pa\nbroken_bonds," << r.broken_bonds << ",\nmin_cutter_speed," << r.min_cutter_rpm
+      << ",rpm\nwall_time," << wall << ",s\n";
+  std::printf("outputs in %s/: curve.csv, summary.csv (HDF5 and XDMF of a cut: not yet)\n", dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
 int cmd_run(const RunArgs& a) {
   ScenarioReader reader(a.file);
   const std::string name = reader.string("run.name", std::string("run"));
+  if (reader.has("run.test") && reader.string("run.test", std::nullopt) == "cutting")
+    return run_cutting_scenario(reader, a, name);
   stem::LabSetup setup = read_lab_setup(reader);
   reader.check_all_used();
   if (a.threads > 0) setup.solver.threads = a.threads;

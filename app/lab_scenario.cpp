@@ -96,7 +96,7 @@ static void read_dogbone(ScenarioReader& r, stem::DogboneSpec& d) {
 }
 
 static std::shared_ptr<sim::TriangleMesh> read_mesh(ScenarioReader& r, const std::string& key,
-                                                   const std::string& unit_key) {
+                                                   const std::string& unit_key, bool closed_solid = false) {
   // a path relative to the scenario file's folder
   const std::string rel = r.string(key, std::nullopt);
   // the length unit of the file's coordinates: a unit name ("mm") or a length ("0.001 m")
@@ -114,7 +114,7 @@ static std::shared_ptr<sim::TriangleMesh> read_mesh(ScenarioReader& r, const std
   if (!(unit > 0)) r.fail(unit_key, "\"" + u + "\"", "must be a positive length");
   const auto path = (std::filesystem::path(r.path()).parent_path() / rel).lexically_normal().string();
   try {
-    return sim::load_mesh(path, unit);
+    return sim::load_mesh(path, unit, closed_solid);
   } catch (const sim::UserError& e) {
     r.fail(key, "\"" + rel + "\"", e.what());
   }
@@ -173,6 +173,44 @@ stem::LabSetup read_lab_setup(ScenarioReader& r) {
   if (s.kind == stem::LabTest::bending)
     s.reference_modulus = r.quantity("reference.elastic_modulus", Dim::pressure, std::nullopt, Range::positive());
   return s;
+}
+
+}  // namespace app
+
+namespace app {
+
+machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
+  machine::CuttingSetup c;
+  read_solver(r, c.solver);
+  read_materials(r, c.materials);
+  read_bond(r, c.bond);
+  read_stem_geometry(r, c.geometry);
+  c.cutter_mesh = read_mesh(r, "cutter.mesh", "cutter.mesh_unit", true);
+  c.flat_face_to_stubble =
+      r.choice("cutter.face_to_stubble", std::string("flat"), {"flat", "bevel"}) == "flat";
+  c.cutter_speed = r.number("cutter.speed_rpm", 600.0, Range::positive());
+  c.bench.cutter_mass = r.quantity("cutter.mass", Dim::mass, c.bench.cutter_mass, Range::positive());
+  c.bench.cutter_inertia = r.number("cutter.inertia_kg_m2", c.bench.cutter_inertia, Range::positive());
+  c.bench.motor.rated_power = r.number("motor.rated_power_W", c.bench.motor.rated_power, Range::positive());
+  c.bench.motor.rated_speed = r.number("motor.rated_speed_rpm", c.bench.motor.rated_speed, Range::positive());
+  c.bench.motor.synchronous_speed = r.number("motor.synchronous_speed_rpm", c.bench.motor.synchronous_speed, Range::positive());
+  c.bench.motor.breakdown_ratio = r.number("motor.breakdown_ratio", c.bench.motor.breakdown_ratio, {1, 1e300, true, false});
+  c.bench.belt.driver_diameter = r.quantity("belt.driver_diameter", Dim::length, c.bench.belt.driver_diameter, Range::positive());
+  c.bench.belt.driven_diameter = r.quantity("belt.driven_diameter", Dim::length, c.bench.belt.driven_diameter, Range::positive());
+  c.bench.belt.pretension = r.quantity("belt.pretension", Dim::force, c.bench.belt.pretension, Range::positive());
+  c.bench.belt.friction = r.number("belt.friction", c.bench.belt.friction, Range::positive());
+  c.bench.carriage_mass = r.quantity("carriage.mass", Dim::mass, c.bench.carriage_mass, Range::positive());
+  c.bench.feed_speed = r.quantity("carriage.feed_speed", Dim::velocity, c.bench.feed_speed, Range::positive());
+  c.bench.sensor_stiffness = r.number("sensor.stiffness_N_per_m", c.bench.sensor_stiffness, Range::positive());
+  c.bench.sensor_damping = r.number("sensor.damping_N_s_per_m", c.bench.sensor_damping, Range::non_negative());
+  c.bench.step = r.quantity("coupling.bullet_step", Dim::time, c.bench.step, Range::positive());
+  c.cut_position = r.quantity("cutting.cut_position", Dim::length, c.cut_position);
+  c.clamp_length = r.quantity("cutting.clamp_length", Dim::length, c.clamp_length, Range::positive());
+  c.radial_angle = r.quantity("cutting.radial_angle", Dim::angle, 0.0);
+  c.approach_gap = r.quantity("cutting.approach_gap", Dim::length, c.approach_gap, Range::positive());
+  c.max_travel = r.quantity("cutting.max_travel", Dim::length, 0.0, Range::non_negative());
+  c.record_interval = r.quantity("cutting.record_interval", Dim::time, c.record_interval, Range::positive());
+  return c;
 }
 
 }  // namespace app

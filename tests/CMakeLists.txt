@@ -81,3 +81,13 @@ add_test(NAME cli.joint_weight_on_unpublished_slope_is_one_clear_error
 add_test(NAME cli.sweep_reduced
   COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/sweep && ${PROJECT_BINARY_DIR}/stemcut sweep scenarios/tests/reduced/sweep.toml --out ${PROJECT_BINARY_DIR}/test_out/sweep && grep -q '^| sigma_max | 5e+07 .. 2e+08 | .* | 1.[0-9][0-9], .* | 1.[0-9]*e+08 |' ${PROJECT_BINARY_DIR}/test_out/sweep/report.md && test -s ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.png && test $(grep -c fractured ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.csv) -eq 6"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# A coupled cutting run end to end on the reduced scenario (a thin stem, fast feed): it
+# completes, cuts (bonds break) and writes its tables; a missing cutter mesh is one clear error.
+add_test(NAME cli.cutting_reduced_runs_and_cuts
+  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/cutting && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/cutting --threads 1 && grep -q '^status,complete' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && awk -F, '/^broken_bonds/ { exit !($2 > 0) }' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && test $(wc -l < ${PROJECT_BINARY_DIR}/test_out/cutting/curve.csv) -gt 10"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cutting_missing_mesh_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "cutting_missing_mesh.toml: key 'cutter.mesh' = .no_such_cutter.obj.: mesh file .*no_such_cutter.obj' does not exist"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/cutting_missing_mesh.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
