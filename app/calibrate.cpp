@@ -15,12 +15,9 @@
 
 #include <toml++/toml.h>
 
-#ifndef STEMCUT_SOURCE_DIR
-#define STEMCUT_SOURCE_DIR "."
-#endif
-
 #include "app/calibration_runs.hpp"
 #include "app/commands.hpp"
+#include "app/plot_script.hpp"
 #include "app/scenario_reader.hpp"
 #include "calibration/design.hpp"
 #include "calibration/job_queue.hpp"
@@ -75,7 +72,7 @@ bool read_summary(const std::string& dir, RunResult& r) {
 
 // Runs (or resumes) one stage: a scenario per design row, then fits of peak and slope.
 // Returns false when the stage was only written as a job list.
-bool run_stage(const Settings& S, const CalibrateArgs& a, Stage& st, const Design& d,
+bool run_stage(const Settings& S, const BatchArgs& a, Stage& st, const Design& d,
                const std::map<std::string, double>& fixed, ModelKind model) {
   const std::string sdir = S.dir + "/" + st.name;
   fs::create_directories(sdir);
@@ -156,7 +153,7 @@ Solution best_solution(const Stage& st, double target_peak, double target_slope,
 
 }  // namespace
 
-int cmd_calibrate(const CalibrateArgs& a) {
+int cmd_calibrate(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioReader r(a.file);
   Settings S;
@@ -271,12 +268,7 @@ int cmd_calibrate(const CalibrateArgs& a) {
     std::ifstream vin(vdir + "/validation.md");
     std::printf("\n%s", std::string(std::istreambuf_iterator<char>(vin), {}).c_str());
   }
-  const std::string plot = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_calibration.py\" \"" + S.dir + "\"";
-  std::fflush(stdout);  // our lines before the script's
-  if (std::system(plot.c_str()) != 0) {
-    std::fprintf(stderr, "stemcut: error: the calibration plots were not drawn (%s failed)\n", plot.c_str());
-    return 1;
-  }
+  if (!draw_plots("plot_calibration.py", "\"" + S.dir + "\"", "the calibration plots")) return 1;
   return vo[0].exit_code == 0 ? 0 : 1;
 }
 

@@ -35,6 +35,9 @@ struct BendingTarget {
 };
 BendingTarget read_bending_target(ScenarioReader& r);
 
+// printf-formats one number ("%.2f"), for the reports.
+std::string fmt(const char* format, double v);
+
 // This program's own path, for the child runs (survives a rebuild during a calibration).
 std::string self_exe();
 

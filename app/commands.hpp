@@ -46,21 +46,15 @@ struct DoeDesignArgs {
   int centre_points = 3;
   int fraction = 0;  // ff: p of the 2^(k-p) fraction
 };
-struct CalibrateArgs {
+// The batch commands (calibrate, joint, sweep): a file of runs, an output folder that a rerun
+// resumes, runs at a time, or a job list to write instead of running.
+struct BatchArgs {
   std::string file, out, job_list;
   int jobs = 0;
 };
-struct JointArgs {
-  std::string file, out, job_list;
-  int jobs = 0;
-};
-int cmd_calibrate(const CalibrateArgs& a);
-int cmd_joint(const JointArgs& a);
-struct SweepArgs {
-  std::string file, out, job_list;
-  int jobs = 0;
-};
-int cmd_sweep(const SweepArgs& a);
+int cmd_calibrate(const BatchArgs& a);
+int cmd_joint(const BatchArgs& a);
+int cmd_sweep(const BatchArgs& a);
 int cmd_doe_fit(const DoeFitArgs& a);
 int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);

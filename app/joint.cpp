@@ -15,16 +15,13 @@
 
 #include "app/calibration_runs.hpp"
 #include "app/commands.hpp"
+#include "app/plot_script.hpp"
 #include "app/scenario_reader.hpp"
 #include "calibration/csv.hpp"
 #include "calibration/design.hpp"
 #include "calibration/job_queue.hpp"
 #include "calibration/joint_fit.hpp"
 #include "calibration/response_surface.hpp"
-
-#ifndef STEMCUT_SOURCE_DIR
-#define STEMCUT_SOURCE_DIR "."
-#endif
 
 namespace app {
 
@@ -84,7 +81,7 @@ Point make_point(const Settings& S, const std::string& id, const std::vector<dou
 }
 
 // Runs the points' validations (resuming finished ones); false when written as a job list.
-bool validate_points(const Settings& S, const JointArgs& a, std::vector<Point>& pts, const std::string& stage) {
+bool validate_points(const Settings& S, const BatchArgs& a, std::vector<Point>& pts, const std::string& stage) {
   std::vector<Job> jobs;
   for (const auto& p : pts)
     jobs.push_back(validation_job(p.id, p.dir, p.params, S.scenarios, S.reference, S.threads_per_run, false));
@@ -105,12 +102,6 @@ bool validate_points(const Settings& S, const JointArgs& a, std::vector<Point>& 
 }
 
 double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 // The study's errors (targets.csv: source_error_pct per test and quantity), in %.
 std::map<std::string, double> read_study_errors(const std::string& path) {
@@ -138,7 +129,7 @@ std::map<std::string, double> read_study_errors(const std::string& path) {
 
 }  // namespace
 
-int cmd_joint(const JointArgs& a) {
+int cmd_joint(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioReader r(a.file);
   Settings S;
@@ -477,12 +468,7 @@ int cmd_joint(const JointArgs& a) {
   std::ofstream(S.dir + "/report.md") << md.str();
   std::ofstream(S.dir + "/errors.csv") << csv.str();
   std::printf("\n%s\nwrote %s/report.md, errors.csv, runs.csv\n", md.str().c_str(), S.dir.c_str());
-  std::fflush(stdout);  // our lines before the script's
-  const std::string plot = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_joint.py\" \"" + S.dir + "\"";
-  if (std::system(plot.c_str()) != 0) {
-    std::fprintf(stderr, "stemcut: error: the joint calibration's plot was not drawn (%s failed)\n", plot.c_str());
-    return 1;
-  }
+  if (!draw_plots("plot_joint.py", "\"" + S.dir + "\"", "the joint calibration's plots")) return 1;
   bool all_ok = true;
   for (const auto& p : checked) all_ok = all_ok && p.ok;
   return all_ok ? 0 : 1;

@@ -34,28 +34,26 @@ int main(int argc, char** argv) {
   c_val->add_option("--reference", val.reference, "physical specimens (default: <scenarios>/reference/table7_physical_tests.csv)");
   c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
   c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
-  app::CalibrateArgs cal;
-  auto* c_cal = cli.add_subcommand("calibrate", "the study's calibration sequence (screening, Box-Behnken, central "
-                                                 "composite, optimum, validation) on our bending test");
-  c_cal->add_option("file", cal.file, "calibration file (TOML), e.g. scenarios/calibrate.toml")->required();
-  c_cal->add_option("--out", cal.out, "output folder (default: out/calibrate); rerunning resumes");
-  c_cal->add_option("--jobs", cal.jobs, "runs at a time (default: the file's calibrate.jobs)")->check(CLI::PositiveNumber);
-  c_cal->add_option("--job-list", cal.job_list, "write the next stage's runs to this file (one command per line, for "
-                                                 "GNU parallel or a Slurm array) instead of running them");
-  app::JointArgs joint;
-  auto* c_joint = cli.add_subcommand("joint", "joint calibration on all four lab tests (surrogates + NLopt), with "
-                                               "leave-one-test-out checks and the bending-only route beside it");
-  c_joint->add_option("file", joint.file, "joint calibration file (TOML), e.g. scenarios/joint.toml")->required();
-  c_joint->add_option("--out", joint.out, "output folder (default: out/joint); rerunning resumes");
-  c_joint->add_option("--jobs", joint.jobs, "validations at a time (default: the file's joint.jobs)")->check(CLI::PositiveNumber);
-  c_joint->add_option("--job-list", joint.job_list, "write the next stage's validations to this file (one command per "
-                                                     "line, for GNU parallel or a Slurm array) instead of running them");
-  app::SweepArgs sweep;
-  auto* c_sweep = cli.add_subcommand("sweep", "preliminary single-factor sweep of a test, to choose calibration ranges");
-  c_sweep->add_option("file", sweep.file, "sweep file (TOML), e.g. scenarios/sweep.toml")->required();
-  c_sweep->add_option("--out", sweep.out, "output folder (default: out/sweep); rerunning resumes");
-  c_sweep->add_option("--jobs", sweep.jobs, "runs at a time (default: the file's sweep.jobs)")->check(CLI::PositiveNumber);
-  c_sweep->add_option("--job-list", sweep.job_list, "write the runs to this file (one command per line) instead of running them");
+  // calibrate, joint and sweep share their options (app::BatchArgs)
+  auto batch = [&cli](const char* name, const char* help, app::BatchArgs& args, const char* example,
+                      const char* runs) {
+    auto* c = cli.add_subcommand(name, help);
+    c->add_option("file", args.file, std::string("the command's file (TOML), e.g. ") + example)->required();
+    c->add_option("--out", args.out, std::string("output folder (default: out/") + name + "); rerunning resumes");
+    c->add_option("--jobs", args.jobs, std::string(runs) + " at a time (default: the file's " + name + ".jobs)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("--job-list", args.job_list,
+                  std::string("write the next stage's ") + runs +
+                      " to this file (one command per line, for GNU parallel or a Slurm array) instead of running them");
+    return c;
+  };
+  app::BatchArgs cal, joint, sweep;
+  auto* c_cal = batch("calibrate", "the study's calibration sequence (screening, Box-Behnken, central composite, "
+                                   "optimum, validation) on our bending test", cal, "scenarios/calibrate.toml", "runs");
+  auto* c_joint = batch("joint", "joint calibration on all four lab tests (surrogates + NLopt), with leave-one-test-out "
+                                 "checks and the bending-only route beside it", joint, "scenarios/joint.toml", "validations");
+  auto* c_sweep = batch("sweep", "preliminary single-factor sweep of a test, to choose calibration ranges", sweep,
+                        "scenarios/sweep.toml", "runs");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");

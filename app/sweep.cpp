@@ -14,11 +14,8 @@
 
 #include "app/calibration_runs.hpp"
 #include "app/commands.hpp"
+#include "app/plot_script.hpp"
 #include "calibration/design.hpp"
-
-#ifndef STEMCUT_SOURCE_DIR
-#define STEMCUT_SOURCE_DIR "."
-#endif
 
 namespace app {
 
@@ -33,12 +30,6 @@ struct SweepRun {
   Job job;
   std::optional<RunSummary> result;
 };
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 // The x at which y(x) crosses `target` along the sweep (ln-ln interpolation between the two
 // bracketing runs), or nullopt when the sweep does not bracket it.
@@ -56,7 +47,7 @@ std::optional<double> crossing(const std::vector<std::pair<double, double>>& xy,
 
 }  // namespace
 
-int cmd_sweep(const SweepArgs& a) {
+int cmd_sweep(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioReader r(a.file);
   const fs::path here = fs::path(a.file).parent_path();
@@ -165,13 +156,10 @@ int cmd_sweep(const SweepArgs& a) {
      << " s. Table: sweep.csv; plot: sweep.png (scripts/plot_sweep.py).\n";
   std::ofstream(dir + "/report.md") << md.str();
   std::printf("\n%s\nwrote %s/report.md, sweep.csv\n", md.str().c_str(), dir.c_str());
-  std::fflush(stdout);
-  const std::string plot = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_sweep.py\" \"" + dir + "\" " +
-                           fmt("%.6g", target.peak) + " " + fmt("%.6g", target.slope * 1e-3);
-  if (std::system(plot.c_str()) != 0) {
-    std::fprintf(stderr, "stemcut: error: the sweep plot was not drawn (%s failed)\n", plot.c_str());
+  if (!draw_plots("plot_sweep.py",
+                  "\"" + dir + "\" " + fmt("%.6g", target.peak) + " " + fmt("%.6g", target.slope * 1e-3),
+                  "the sweep's plots"))
     return 1;
-  }
   return failed ? 1 : 0;
 }
 

@@ -9,13 +9,10 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/plot_script.hpp"
 #include "app/lab_run.hpp"
 #include "app/lab_scenario.hpp"
 #include "app/physical_tests.hpp"
-
-#ifndef STEMCUT_SOURCE_DIR
-#define STEMCUT_SOURCE_DIR "."
-#endif
 
 namespace app {
 
@@ -231,14 +228,7 @@ int cmd_validate(const ValidateArgs& a) {
               a.per_specimen ? ", specimens.csv, distribution.csv" : "");
   std::fflush(stdout);
   if (!a.plots) return 0;
-  const std::string cmd = "/usr/bin/python3 \"" STEMCUT_SOURCE_DIR "/scripts/plot_validation.py\" \"" + a.out + "\"";
-  std::fflush(stdout);  // our lines before the script's
-  if (std::system(cmd.c_str()) != 0) {
-    std::fprintf(stderr, "stemcut: error: the plots were not drawn (%s failed); the tables above are complete\n",
-                 cmd.c_str());
-    return 1;
-  }
-  return 0;
+  return draw_plots("plot_validation.py", "\"" + a.out + "\"", "the plots") ? 0 : 1;
 }
 
 }  // namespace app
