@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "machine/bench_parts.hpp"
 #include "machine/cutter_mesh.hpp"
 
 #include <omp.h>
@@ -17,6 +18,7 @@
 #include "app/progress.hpp"
 #include "app/scenario_reader.hpp"
 #include "stem/bending_test.hpp"
+#include "sim/h5_output.hpp"
 #include "sim/triangle_mesh.hpp"
 #include "sim/units.hpp"
 
@@ -145,43 +147,73 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
   std::filesystem::create_directories(dir);
   const auto t0 = std::chrono::steady_clock::now();
   std::printf("[%s] cutting: stem %.2f mm x %.1f mm, cutter %s face to the stubble, %.0f rpm, feed %.3g m/s, "
-              "radial angle %.2f deg\n",
+              "radial angle %.2f deg, tilt %.2f deg\n",
               name.c_str(), setup.geometry.diameter * 1e3, setup.geometry.length * 1e3,
               setup.flat_face_to_stubble ? "flat" : "bevelled", setup.cutter_speed, setup.bench.feed_speed,
-              setup.radial_angle * 180 / sim::kPi);
+              setup.radial_angle * 180 / sim::kPi, setup.tilt * 180 / sim::kPi);
   std::fflush(stdout);
+  install_signal_handlers();
+  sim::H5Output h5(dir + "/run.h5", machine::cutting_curve_columns(), machine::cutting_curve_units());
+  h5.set_attribute("scenario", reader.text());
+  machine::CuttingHooks hooks;
+  hooks.out = &h5;
+  hooks.interrupt = &g_interrupt;
   double next_print = 0;
-  const machine::CuttingResult r = machine::run_cutting(setup, [&](const machine::CuttingSample& c) {
+  hooks.on_sample = [&](const machine::CuttingSample& c) {
     if (c.time < next_print) return;
     next_print = c.time + 1e-3;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("[%s] t = %.2f ms  travel %.3f mm  sensor %.2f N  on cutter %.2f N  cutter %.1f rpm  bonds %ld  "
+    std::printf("[%s] t = %.2f ms  travel %.3f mm  sensor %.2f N  on cutter %.2f N  clamp %.2f N  cutter %.1f rpm  bonds %ld  "
                 "elapsed %.0f s\n",
-                name.c_str(), c.time * 1e3, c.travel * 1e3, c.sensor_force, c.force_on_cutter, c.cutter_rpm,
+                name.c_str(), c.time * 1e3, c.travel * 1e3, c.sensor_force, c.force_on_cutter, c.clamp_force, c.cutter_rpm,
                 c.intact_bonds, el);
     std::fflush(stdout);
-  });
+  };
+  const machine::CuttingResult r = machine::run_cutting(setup, hooks);
+  h5.finish(r.interrupted ? "interrupted" : "complete");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream csv(dir + "/curve.csv");
-  csv << "time_s,travel_m,sensor_force_N,force_on_cutter_N,cutter_rpm,motor_torque_Nm,belt_force_N,carriage_speed_m_per_s,"
-         "intact_bonds\n";
-  for (const auto& c : r.samples)
-    csv << c.time << "," << c.travel << "," << c.sensor_force << "," << c.force_on_cutter << "," << c.cutter_rpm << ","
-        << c.motor_torque << "," << c.belt_force << "," << c.carriage_speed << "," << c.intact_bonds << "\n";
+  csv << "# stemcut cutting run " << name << "; status: " << (r.interrupted ? "interrupted" : "complete") << "\n";
+  const auto& cols = machine::cutting_curve_columns();
+  const auto& units = machine::cutting_curve_units();
+  for (size_t k = 0; k < cols.size(); ++k) csv << (k ? "," : "") << cols[k] << (units[k] == "-" ? "" : "_" + units[k]);
+  csv << "\n";
+  for (const auto& c : r.samples) {
+    const auto row = machine::cutting_curve_row(c);
+    for (size_t k = 0; k < row.size(); ++k) csv << (k ? "," : "") << row[k];
+    csv << "\n";
+  }
   const double rs = 0.5 * setup.geometry.diameter;
   const double tau = r.peak_force / (sim::kPi * rs * rs);
   std::printf("[%s] peak cutting force (sensor) %.2f N at %.3f mm travel; tau = F/(pi r^2) = %.3f MPa",
               name.c_str(), r.peak_force, r.travel_at_peak * 1e3, tau * 1e-6);
   if (reference > 0) std::printf("; physical %.2f N, error %+.1f %%", reference, 100 * (r.peak_force - reference) / reference);
+  std::printf("\n[%s] peak stem-on-clamp force %.2f N (DEM, averaged over a Bullet step)", name.c_str(), r.peak_clamp_force);
+  if (r.first_contact_time >= 0) std::printf("; first contact at %.3f ms", r.first_contact_time * 1e3);
+  if (r.separation_time >= 0)
+    std::printf("; full separation at %.3f ms (travel %.3f mm), %.1f s wall after first contact", r.separation_time * 1e3,
+                r.travel_at_separation * 1e3, r.wall_to_separation);
+  else
+    std::printf("; NOT separated: the free end is still bonded to the stubble");
   std::printf("\n[%s] %d spheres, %ld of %ld bonds broken, slowest cutter %.2f rpm; DEM dt %.3g s x %d sub-steps per "
               "Bullet step %.3g s; %.1f s wall\n",
               name.c_str(), r.particles, r.broken_bonds, r.initial_bonds, r.min_cutter_rpm, r.dem_dt, r.substeps,
               setup.bench.step, wall);
+  std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
+              r.cutter_mass, r.cutter_inertia,
+              setup.cutter_mass_given || setup.cutter_inertia_given ? " (scenario)" : " (cutter mesh and driven pulley at the steel's density)",
+              r.carriage_mass, setup.carriage_mass_given ? " (scenario)" : setup.parts.empty() ? " (default)" : " (carriage and clamp meshes)",
+              r.rotor_inertia);
+  std::printf("[%s] sphere centres inside the cutter at the end: %d%s\n", name.c_str(), r.particles_inside_cutter,
+              r.particles_inside_cutter ? " (WARNING: the contact let spheres through the blade)" : "");
   std::ofstream sum(dir + "/summary.csv");
-  sum << "quantity,value,unit\nstatus,complete,\npeak_force," << r.peak_force << ",N\ntravel_at_peak," << r.travel_at_peak
+  sum << "quantity,value,unit\nstatus," << (r.interrupted ? "interrupted" : "complete") << ",\npeak_force," << r.peak_force << ",N\ntravel_at_peak," << r.travel_at_peak
       << ",m\nshear_stress," << tau << ",Pa\nbroken_bonds," << r.broken_bonds << ",\nmin_cutter_speed," << r.min_cutter_rpm
-      << ",rpm\nwall_time," << wall << ",s\n";
-  std::printf("outputs in %s/: curve.csv, summary.csv (HDF5 and XDMF of a cut: not yet)\n", dir.c_str());
+      << ",rpm\npeak_clamp_force," << r.peak_clamp_force << ",N\nfirst_contact_time," << r.first_contact_time
+      << ",s\nseparation_time," << r.separation_time << ",s\ntravel_at_separation," << r.travel_at_separation
+      << ",m\nwall_contact_to_separation," << r.wall_to_separation << ",s\nparticles_inside_cutter,"
+      << r.particles_inside_cutter << ",\nwall_time," << wall << ",s\n";
+  std::printf("outputs in %s/: run.h5, run.xdmf (ParaView: stem, bonds, cutter), curve.csv, summary.csv\n", dir.c_str());
   return 0;
 }
 
@@ -283,6 +315,26 @@ int cmd_mesh_cutter(const CutterMeshArgs& a) {
               "coordinates in %s\n",
               a.out.c_str(), m->vertices().size(), m->triangles().size(), machine::bevel_width(c) * 1e3,
               sim::enclosed_volume(*m), sim::open_edge_count(*m), a.unit.c_str());
+  return 0;
+}
+
+int cmd_mesh_bench(const BenchMeshArgs& a) {
+  double unit = 0;
+  try {
+    unit = sim::unit_factor(a.unit, sim::Dim::length);
+  } catch (const std::invalid_argument& e) {
+    throw sim::UserError("--unit " + a.unit + ": " + e.what());
+  }
+  std::filesystem::create_directories(a.out_dir);
+  const machine::BenchLayout layout;
+  for (const auto& p : machine::make_bench_parts(layout)) {
+    const std::string path = a.out_dir + "/" + p.name + ".obj";
+    sim::write_obj(*p.mesh, path, unit,
+                   "stemcut mesh bench --unit " + a.unit + ": " + p.name + ", bench frame (stem along x, feed +y, z up), units: " + a.unit);
+    const double kg = 7850 * sim::enclosed_volume(*p.mesh);
+    std::printf("wrote %s: %zu triangles, open edges %d, %.4g m^3 (%.3f kg of steel)\n", path.c_str(), p.mesh->triangles().size(),
+                sim::open_edge_count(*p.mesh), sim::enclosed_volume(*p.mesh), kg);
+  }
   return 0;
 }
 

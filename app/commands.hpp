@@ -26,6 +26,10 @@ struct CutterMeshArgs {
   int teeth = 0;
 };
 int cmd_mesh_cutter(const CutterMeshArgs& a);
+struct BenchMeshArgs {
+  std::string unit = "mm", out_dir;
+};
+int cmd_mesh_bench(const BenchMeshArgs& a);
 struct ValidateArgs {
   std::string parameters;            // a parameter file replacing [material], [contact], [bond]
   std::string scenarios = "scenarios";  // folder of the four lab-test scenarios

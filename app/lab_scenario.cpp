@@ -189,6 +189,14 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.flat_face_to_stubble =
       r.choice("cutter.face_to_stubble", std::string("flat"), {"flat", "bevel"}) == "flat";
   c.cutter_speed = r.number("cutter.speed_rpm", 600.0, Range::positive());
+  for (const auto& [name, rides] : machine::bench_part_roles()) {
+    const std::string key = "bench.parts." + name;
+    if (r.has(key)) c.parts.push_back({name, rides, read_mesh(r, key, "bench.parts.unit", true)});
+  }
+  if (r.has("bench.parts.unit") && c.parts.empty()) r.fail("bench.parts.unit", "", "only meaningful with bench.parts meshes");
+  c.cutter_mass_given = r.has("cutter.mass");
+  c.cutter_inertia_given = r.has("cutter.inertia_kg_m2");
+  c.carriage_mass_given = r.has("carriage.mass");
   c.bench.cutter_mass = r.quantity("cutter.mass", Dim::mass, c.bench.cutter_mass, Range::positive());
   c.bench.cutter_inertia = r.number("cutter.inertia_kg_m2", c.bench.cutter_inertia, Range::positive());
   c.bench.motor.rated_power = r.number("motor.rated_power_W", c.bench.motor.rated_power, Range::positive());
@@ -206,10 +214,15 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.bench.step = r.quantity("coupling.bullet_step", Dim::time, c.bench.step, Range::positive());
   c.cut_position = r.quantity("cutting.cut_position", Dim::length, c.cut_position);
   c.clamp_length = r.quantity("cutting.clamp_length", Dim::length, c.clamp_length, Range::positive());
-  c.radial_angle = r.quantity("cutting.radial_angle", Dim::angle, 0.0);
+  c.radial_angle = r.quantity("cutting.radial_angle", Dim::angle, 0.0, {-80 * sim::kPi / 180, 80 * sim::kPi / 180, false, false});  // +-80 deg
+  c.tilt = r.quantity("cutting.tilt", Dim::angle, 0.0, {-45 * sim::kPi / 180, 45 * sim::kPi / 180, false, false});  // +-45 deg
   c.approach_gap = r.quantity("cutting.approach_gap", Dim::length, c.approach_gap, Range::positive());
   c.max_travel = r.quantity("cutting.max_travel", Dim::length, 0.0, Range::non_negative());
+  c.travel_after_separation = r.quantity("cutting.travel_after_separation", Dim::length, -1.0);
+  if (r.has("cutting.travel_after_separation") && c.travel_after_separation < 0)
+    throw sim::UserError(r.path() + ": key 'cutting.travel_after_separation' must be >= 0 (leave it out to run to max_travel)");
   c.record_interval = r.quantity("cutting.record_interval", Dim::time, c.record_interval, Range::positive());
+  c.snapshot_interval = r.quantity("cutting.snapshot_interval", Dim::time, c.snapshot_interval, Range::positive());
   return c;
 }
 

@@ -104,6 +104,11 @@ int main(int argc, char** argv) {
   c_cut->add_option("--max-edge", cut.max_edge, "longest rim segment (default \"0.5 mm\": the particle radius)");
   c_cut->add_option("--unit", cut.unit, "length unit of the file's coordinates (m, cm, mm)");
   c_cut->add_option("--out", cut.out, "output .obj file")->required();
+  app::BenchMeshArgs bmesh;
+  auto* c_bmesh = c_mesh->add_subcommand("bench", "the bench's parts (frame, rails, carriage, clamp, pulleys, belt), one OBJ "
+                                                  "each, in the bench frame of the default cutting placement");
+  c_bmesh->add_option("--unit", bmesh.unit, "length unit of the files' coordinates (m, cm, mm)");
+  c_bmesh->add_option("--out", bmesh.out_dir, "output folder")->required();
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     if (*c_bench) return app::cmd_bench(bench);
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
     if (*c_cut) return app::cmd_mesh_cutter(cut);
+    if (*c_bmesh) return app::cmd_mesh_bench(bmesh);
   } catch (const sim::UserError& e) {
     std::fprintf(stderr, "stemcut: error: %s\n", e.what());
     return 2;

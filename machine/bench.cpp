@@ -160,5 +160,6 @@ BodyState state_of(const btRigidBody& b) {
 
 BodyState Bench::cutter() const { return state_of(*w_->cutter); }
 BodyState Bench::carriage() const { return state_of(*w_->carriage); }
+BodyState Bench::rotor() const { return state_of(*w_->rotor); }
 
 }  // namespace machine

@@ -26,8 +26,10 @@ struct BenchSpec {
   double carriage_mass = 15;        // kg, carriage, clamp and stem
   double feed_speed = 0.6;          // m/s, held by the traction drive
   double feed_ramp = 0.05;          // s, half-cosine ramp of the drive's speed from rest
-  double sensor_stiffness = 2e6;    // N/m, the force sensor between drive and carriage
-  double sensor_damping = 2e3;      // N s/m
+  // The force sensor between drive and carriage (the rig's is not published): a 1 kN S-beam
+  // load cell, 0.05 mm at full load, damped at 0.1 of critical on the 15 kg carriage (183 Hz).
+  double sensor_stiffness = 2e7;    // N/m
+  double sensor_damping = 3.5e3;    // N s/m
   double step = 1e-4;               // s, Bullet's time step
   sim::Vec3 cutter_centre = sim::Vec3::Zero();  // m, world
   sim::Vec3 cutter_axis = sim::Vec3::UnitZ();   // spin axis (the cutter turns positively about it)
@@ -77,6 +79,7 @@ class Bench {
   void set_carriage_speed(double v);
   BodyState cutter() const;
   BodyState carriage() const;
+  BodyState rotor() const;  // the motor's
   const BenchSignals& signals() const { return sig_; }
   const BenchSpec& spec() const { return spec_; }
   const InductionMotor& motor() const { return motor_; }

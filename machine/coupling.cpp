@@ -22,7 +22,7 @@ BenchCoupling::BenchCoupling(Bench& bench, sim::Simulation& sim, int cutter_wall
   if (clamp_ >= 0) last_carriage_.force = sim_.clamps[clamp_].force;
 }
 
-void BenchCoupling::advance() {
+void BenchCoupling::advance(const std::function<void()>& after_substep) {
   sim::Wall& w = sim_.walls[wall_];
   const BodyState c = bench_.cutter();
   w.origin = c.origin;
@@ -34,6 +34,7 @@ void BenchCoupling::advance() {
   BodyLoad cut{0.5 * last_cutter_.force, 0.5 * last_cutter_.torque}, car{0.5 * last_carriage_.force, sim::Vec3::Zero()};
   for (int k = 1; k <= n_; ++k) {
     sim_.step();
+    if (after_substep) after_substep();
     const double wt = k == n_ ? 0.5 : 1.0;
     // the wall's torque is about its origin, which moves with the sub-steps: carry it to the
     // body's centre at the start of the step, where Bullet applies it

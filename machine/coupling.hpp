@@ -8,6 +8,8 @@
 // weighs each force evaluation as the DEM's velocity Verlet does (half of it kicks the step
 // before, half the step after: the trapezoid rule), so the impulse Bullet receives over its
 // step is exactly the impulse the DEM exchanged with the bodies over the same time.
+#include <functional>
+
 #include "machine/bench.hpp"
 #include "sim/simulation.hpp"
 
@@ -19,7 +21,9 @@ class BenchCoupling {
   // local frame: axis z); `clamp`: index of the carriage's clamp in sim.clamps, or -1. The DEM
   // time step becomes h / n with n the smallest integer that keeps it at or below sim.dt.
   BenchCoupling(Bench& bench, sim::Simulation& sim, int cutter_wall, int clamp);
-  void advance();  // one Bullet step
+  // One Bullet step; `after_substep` (may be empty) runs after each DEM sub-step, e.g. to
+  // record that sub-step's bond breaks.
+  void advance(const std::function<void()>& after_substep = {});
   int substeps() const { return n_; }
   const BodyLoad& cutter_load() const { return on_cutter_; }      // averaged, last step
   const BodyLoad& carriage_load() const { return on_carriage_; }  // averaged, last step

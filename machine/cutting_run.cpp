@@ -1,14 +1,76 @@
 #include "machine/cutting_run.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "machine/coupling.hpp"
+#include "sim/mass_properties.hpp"
 #include "stem/packing.hpp"
 
 namespace machine {
 
-CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const CuttingSample&)>& on_sample) {
+const std::vector<std::string>& cutting_curve_columns() {
+  static const std::vector<std::string> c = {"time", "travel", "sensor_force", "force_on_cutter", "clamp_force",
+                                             "cutter_speed",
+                                             "motor_torque", "belt_force", "carriage_speed", "intact_bonds"};
+  return c;
+}
+const std::vector<std::string>& cutting_curve_units() {
+  static const std::vector<std::string> u = {"s", "m", "N", "N", "N", "rpm", "N m", "N", "m/s", "-"};
+  return u;
+}
+std::vector<double> cutting_curve_row(const CuttingSample& c) {
+  return {c.time,         c.travel,     c.sensor_force,   c.force_on_cutter, c.clamp_force,
+          c.cutter_rpm,   c.motor_torque, c.belt_force,   c.carriage_speed, static_cast<double>(c.intact_bonds)};
+}
+
+CutterPlacement place_cutter(const CuttingSetup& S, double R) {
+  const double sign = S.flat_face_to_stubble ? 1.0 : -1.0;
+  CutterPlacement p;
+  p.axis = sign * sim::Vec3(std::cos(S.tilt), 0, std::sin(S.tilt));
+  p.contact_point = sim::Vec3(S.cut_position, 0.5 * S.geometry.diameter + S.approach_gap, 0);
+  const sim::Vec3 feed = sim::Vec3::UnitY();
+  const sim::Vec3 across = (sign * p.axis).cross(feed).normalized();  // in the disc's plane, normal to the feed
+  p.centre = p.contact_point - R * (-std::cos(S.radial_angle) * feed + std::sin(S.radial_angle) * across);
+  return p;
+}
+
+namespace {
+
+// The free end is off when no sphere that started beyond the cutter's far face is bonded,
+// directly or through others, to a clamped sphere.
+class SeparationWatch {
+ public:
+  SeparationWatch(const sim::Simulation& s, const std::vector<int>& clamped, double beyond_x) : s_(s), clamped_(clamped) {
+    for (int p = 0; p < s.model.size(); ++p)
+      if (s.state.x[p].x() > beyond_x) free_.push_back(p);
+  }
+  bool separated() {
+    const int n = s_.model.size();
+    std::vector<int> parent(n);
+    for (int p = 0; p < n; ++p) parent[p] = p;
+    auto find = [&](int p) {
+      while (parent[p] != p) p = parent[p] = parent[parent[p]];
+      return p;
+    };
+    for (int k = 0; k < s_.bond_model.size(); ++k)
+      if (s_.bonds.intact[k]) parent[find(s_.bond_model.i[k])] = find(s_.bond_model.j[k]);
+    std::vector<char> held(n, 0);
+    for (int p : clamped_) held[find(p)] = 1;
+    for (int p : free_)
+      if (held[find(p)]) return false;
+    return true;
+  }
+
+ private:
+  const sim::Simulation& s_;
+  std::vector<int> clamped_, free_;
+};
+
+}  // namespace
+
+CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   if (!S.cutter_mesh) throw sim::UserError("cutting run: no cutter mesh");
   if (!(S.bond.kn > 0) || !(S.bond.ks > 0) || !(S.bond.sigma_max > 0) || !(S.bond.tau_max > 0) || !(S.bond.disk > 0))
     throw sim::UserError("cutting run: the bond parameters (k_n, k_s, sigma_max, tau_max, disk) must all be > 0");
@@ -27,13 +89,16 @@ CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const 
   const int ci = s.add_clamp(clamp);
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
-  b.cutter_axis = sim::Vec3(S.flat_face_to_stubble ? 1.0 : -1.0, 0, 0);
   b.feed_direction = sim::Vec3::UnitY();
-  double R = 0;
-  for (const auto& v : S.cutter_mesh->vertices()) R = std::max(R, std::hypot(v.x(), v.y()));
+  double R = 0, half_thickness = 0;
+  for (const auto& v : S.cutter_mesh->vertices()) {
+    R = std::max(R, std::hypot(v.x(), v.y()));
+    half_thickness = std::max(half_thickness, std::abs(v.z()));
+  }
+  const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
-  b.cutter_centre = sim::Vec3(S.cut_position, R * std::cos(S.radial_angle) + r_s + S.approach_gap,
-                              -R * std::sin(S.radial_angle));
+  b.cutter_centre = place.centre;
+  b.cutter_axis = place.axis;
   sim::Wall w;
   w.name = "cutter";
   w.kind = sim::WallKind::mesh;
@@ -43,6 +108,31 @@ CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const 
   w.orientation = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), b.cutter_axis);
   w.external_motion = true;
   const int wi = s.add_wall(std::move(w));
+  SeparationWatch watch(s, clamp.particles, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
+  // the bodies' mass properties from the meshes, unless given
+  const double rho = S.materials.steel.density;
+  auto axial = [](const sim::MassProperties& m, const sim::Vec3& a) { return a.dot(m.inertia * a); };
+  const sim::MassProperties cm = sim::mass_properties(*S.cutter_mesh);
+  double cutter_mass = rho * cm.volume, cutter_inertia = rho * axial(cm, sim::Vec3::UnitZ()), carriage_mass = 0;
+  double rotor_inertia = b.motor.rotor_inertia;
+  bool carriage_meshed = false;
+  for (const auto& part : S.parts) {
+    const sim::MassProperties m = sim::mass_properties(*part.mesh);
+    // the pulleys turn about the shaft (the bench frame's x, where the cutter's axis is at no tilt)
+    if (part.rides == Rides::cutter) {
+      cutter_mass += rho * m.volume;
+      cutter_inertia += rho * axial(m, sim::Vec3::UnitX());
+    } else if (part.rides == Rides::motor) {
+      rotor_inertia += rho * axial(m, sim::Vec3::UnitX());
+    } else if (part.rides == Rides::carriage) {
+      carriage_mass += rho * m.volume;
+      carriage_meshed = true;
+    }
+  }
+  if (!S.cutter_mass_given) b.cutter_mass = cutter_mass;
+  if (!S.cutter_inertia_given) b.cutter_inertia = cutter_inertia;
+  if (!S.carriage_mass_given && carriage_meshed) b.carriage_mass = carriage_mass;
+  b.motor.rotor_inertia = rotor_inertia;
   // the rig's carriage is at its feed speed before the stem reaches the cutter: so are the
   // carriage, its drive and the stem here, from the start
   b.feed_ramp = 0;
@@ -53,35 +143,108 @@ CuttingResult run_cutting(const CuttingSetup& S, const std::function<void(const 
   bench.set_carriage_speed(b.feed_speed);
   BenchCoupling coupling(bench, s, wi, ci);
   CuttingResult res;
+  res.cutter_mass = b.cutter_mass;
+  res.cutter_inertia = b.cutter_inertia;
+  res.carriage_mass = b.carriage_mass;
+  res.rotor_inertia = b.motor.rotor_inertia;
   res.substeps = coupling.substeps();
   res.dem_dt = s.dt;
   res.particles = s.model.size();
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());
   const double max_travel = S.max_travel > 0 ? S.max_travel : S.geometry.diameter + S.approach_gap + 2e-3;
   res.min_cutter_rpm = 1e300;
-  double next_record = 0;
+  double next_record = 0, next_snapshot = 0;
   const long initial = res.initial_bonds;
+  sim::H5Output* out = hooks.out;
+  if (out) {
+    out->set_attribute("test", "cutting");
+    out->set_attribute("time_step", s.dt);
+    out->set_attribute("bullet_step", b.step);
+    out->set_attribute("substeps", static_cast<double>(res.substeps));
+    out->set_attribute("cut_plane_x", S.cut_position);
+    out->set_attribute("cutter_face_to_stubble", S.flat_face_to_stubble ? "flat" : "bevel");
+    out->write_static(s);
+    for (const auto& part : S.parts) out->add_part(part.name, *part.mesh, part.rides != Rides::frame);
+  }
+  // each moving part's motion from its rest pose: the body's, about the body's pivot
+  const BodyState cutter0 = bench.cutter(), rotor0 = bench.rotor(), carriage0 = bench.carriage();
+  std::vector<sim::Vec3> pivot;
+  for (const auto& part : S.parts)
+    pivot.push_back(part.rides == Rides::motor ? sim::mass_properties(*part.mesh).centroid : b.cutter_centre);
+  auto move_parts = [&] {
+    for (size_t k = 0; k < S.parts.size(); ++k) {
+      const Rides r = S.parts[k].rides;
+      if (r == Rides::frame) continue;
+      if (r == Rides::carriage) {
+        out->set_part_motion(static_cast<int>(k), sim::Mat3::Identity(), bench.carriage().origin - carriage0.origin);
+        continue;
+      }
+      const BodyState now = r == Rides::cutter ? bench.cutter() : bench.rotor();
+      const BodyState& then = r == Rides::cutter ? cutter0 : rotor0;
+      const sim::Mat3 R = (now.orientation * then.orientation.inverse()).toRotationMatrix();
+      out->set_part_motion(static_cast<int>(k), R, pivot[k] - R * pivot[k]);
+    }
+  };
+  const std::function<void()> record_breaks = [&] {
+    if (!s.new_breaks.empty()) out->append_breaks(s.new_breaks);
+  };
+  long breaks_seen = 0;
+  std::chrono::steady_clock::time_point wall_contact;
   while (true) {
-    coupling.advance();
+    if (out && s.time >= next_snapshot) {
+      move_parts();
+      out->write_snapshot(s);
+      next_snapshot += S.snapshot_interval;
+    }
+    coupling.advance(out ? record_breaks : std::function<void()>());
     const BenchSignals& g = bench.signals();
+    if (res.first_contact_time < 0 && coupling.cutter_load().force.squaredNorm() > 0) {
+      res.first_contact_time = g.time;
+      wall_contact = std::chrono::steady_clock::now();
+    }
+    if (res.separation_time < 0 && s.total_breaks != breaks_seen) {
+      breaks_seen = s.total_breaks;
+      if (watch.separated()) {
+        res.separation_time = g.time;
+        res.travel_at_separation = g.carriage_position;
+        res.wall_to_separation = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_contact).count();
+      }
+    }
+    res.peak_clamp_force = std::max(res.peak_clamp_force, -coupling.carriage_load().force.dot(b.feed_direction));
     res.min_cutter_rpm = std::min(res.min_cutter_rpm, g.cutter_omega * 60 / (2 * sim::kPi));
     if (g.sensor_force > res.peak_force) {
       res.peak_force = g.sensor_force;
       res.travel_at_peak = g.carriage_position;
     }
-    const bool done = g.carriage_position >= max_travel;
+    res.interrupted = hooks.interrupt && hooks.interrupt->load();
+    const bool done = g.carriage_position >= max_travel || res.interrupted ||
+                      (S.travel_after_separation >= 0 && res.separation_time >= 0 &&
+                       g.carriage_position >= res.travel_at_separation + S.travel_after_separation);
     if (g.time >= next_record || done) {
       const long intact = initial - static_cast<long>(s.total_breaks);
       CuttingSample c{g.time,         g.carriage_position, g.sensor_force, g.cutter_omega * 60 / (2 * sim::kPi),
                       g.motor_torque, g.belt_force,        g.carriage_speed,
-                      -coupling.cutter_load().force.dot(b.feed_direction), intact};
+                      -coupling.cutter_load().force.dot(b.feed_direction),
+                      -coupling.carriage_load().force.dot(b.feed_direction), intact};
       res.samples.push_back(c);
-      if (on_sample) on_sample(c);
+      if (hooks.on_sample) hooks.on_sample(c);
+      if (out) out->append_curve(cutting_curve_row(c));
       next_record += S.record_interval;
     }
     if (done) break;
   }
   res.broken_bonds = static_cast<long>(s.total_breaks);
+  const sim::Wall& cw = s.walls[wi];
+  for (const auto& x : s.state.x)
+    if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;
+  if (out) {
+    move_parts();
+    out->write_snapshot(s);
+    out->set_attribute("peak_force", res.peak_force);
+    out->set_attribute("travel_at_peak", res.travel_at_peak);
+    out->set_attribute("broken_bonds", static_cast<double>(res.broken_bonds));
+    out->set_attribute("particles_inside_cutter", static_cast<double>(res.particles_inside_cutter));
+  }
   return res;
 }
 

@@ -9,11 +9,14 @@
 // stubble, -x when its bevelled face is. The carriage feeds along +y; the stem meets the rim
 // at `radial_angle` from the cutter's line of feed (0: head-on, at the rim point nearest the
 // stem), starting `approach_gap` away.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "machine/bench.hpp"
+#include "machine/bench_parts.hpp"
+#include "sim/h5_output.hpp"
 #include "sim/simulation.hpp"
 #include "stem/specimen.hpp"
 
@@ -26,18 +29,39 @@ struct CuttingSetup {
   sim::SolverSettings solver;
   BenchSpec bench;  // its cutter_centre, cutter_axis, feed_direction are set by the placement
   std::shared_ptr<sim::TriangleMesh> cutter_mesh;  // local frame: axis z, flat face at -z
+  // The bench's parts (machine/bench_parts.hpp), any of them, in the bench frame. Unless the
+  // values below are given, the bodies' mass properties come from the meshes at the steel's
+  // density: the cutter's mass and inertia from its mesh and the driven pulley's (with the
+  // shaft), the carriage's mass from the carriage's and the clamp's, and the driver pulley's
+  // inertia is added to the motor rotor's.
+  std::vector<BenchPart> parts;
+  bool cutter_mass_given = false, cutter_inertia_given = false, carriage_mass_given = false;
   bool flat_face_to_stubble = true;
   double cut_position = -20e-3;     // m, x of the cut plane
   double clamp_length = 20e-3;      // m, of the stubble end in the fixture
-  double radial_angle = 0;          // rad
+  double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: the rim point on the line of feed)
+  double tilt = 0;                  // rad, of the cutter's axis from the stem's axis, about the feed direction
   double approach_gap = 0.5e-3;     // m, rim to stem surface at the start
   double cutter_speed = 600;        // rpm at the start (the motor then holds what it can)
   double max_travel = 0;            // m, carriage travel to stop; 0 = diameter + gap + 2 mm
+  double travel_after_separation = -1;  // m: stop this far past full separation; < 0: run to max_travel
   double record_interval = 1e-4;    // s
+  double snapshot_interval = 5e-4;  // s, of the HDF5 snapshots
 };
 
+// Where the cutter sits: its centre and spin axis (world), for a stem along x centred at the
+// origin, fed along +y. The rim point at `radial_angle` round the disc from the line of feed
+// lies `approach_gap` ahead of the stem's surface, on the line of feed through its axis.
+struct CutterPlacement {
+  sim::Vec3 centre, axis;
+  sim::Vec3 contact_point;  // that rim point
+};
+CutterPlacement place_cutter(const CuttingSetup& setup, double cutter_radius);
+
 struct CuttingSample {
-  double time, travel, sensor_force, cutter_rpm, motor_torque, belt_force, carriage_speed, force_on_cutter;
+  double time, travel, sensor_force, cutter_rpm, motor_torque, belt_force, carriage_speed;
+  double force_on_cutter;  // N, the stem's push on the cutter against the feed (DEM, averaged over the Bullet step)
+  double clamp_force;      // N, the stem's pull on the clamp against the feed (DEM): what the carriage carries
   long intact_bonds;
 };
 
@@ -45,14 +69,31 @@ struct CuttingResult {
   std::vector<CuttingSample> samples;
   double peak_force = 0;      // N, the sensor's largest reading
   double travel_at_peak = 0;  // m
+  double peak_clamp_force = 0;  // N, the largest stem-on-clamp force (averaged over a Bullet step)
+  double first_contact_time = -1, separation_time = -1;  // s; -1: not reached
+  double travel_at_separation = -1;                      // m
+  double wall_to_separation = -1;  // s of wall time from first contact to full separation
   double min_cutter_rpm = 0;
   int substeps = 0;           // DEM steps per Bullet step
   double dem_dt = 0;          // s
   long initial_bonds = 0, broken_bonds = 0;
   int particles = 0;
+  double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2
+  int particles_inside_cutter = 0;  // at the end: sphere centres inside the cutter's solid (should be 0)
+  bool interrupted = false;
 };
 
-// on_sample: called at each record (for progress lines); may be empty.
-CuttingResult run_cutting(const CuttingSetup& setup, const std::function<void(const CuttingSample&)>& on_sample = {});
+// The curve's columns (CSV and HDF5), with their units.
+const std::vector<std::string>& cutting_curve_columns();
+const std::vector<std::string>& cutting_curve_units();
+std::vector<double> cutting_curve_row(const CuttingSample& c);
+
+struct CuttingHooks {
+  std::function<void(const CuttingSample&)> on_sample;  // at each record (progress lines)
+  sim::H5Output* out = nullptr;                         // curve, bond breaks, snapshots
+  const std::atomic<bool>* interrupt = nullptr;         // stops the run at the next Bullet step
+};
+
+CuttingResult run_cutting(const CuttingSetup& setup, const CuttingHooks& hooks = {});
 
 }  // namespace machine

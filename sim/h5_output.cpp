@@ -247,12 +247,102 @@ void H5Output::write_snapshot(const Simulation& s) {
     }
   write_2d(g, "intact_bonds", H5T_NATIVE_INT32, bonds, 2, nullptr);
   write_1d(g, "intact_bond_sigma", H5T_NATIVE_FLOAT, sigma, "Pa");
+  snap_wall_size_.push_back(write_walls(g, s));
+  write_parts(g);
   H5Gclose(g);
   snap_time_.push_back(s.time);
   snap_bonds_.push_back(static_cast<int>(bonds.size() / 2));
   ++n_snap_;
   write_xdmf();
   flush();
+}
+
+void H5Output::add_part(const std::string& name, const TriangleMesh& mesh, bool moves) {
+  if (H5Lexists(file_, "parts", H5P_DEFAULT) <= 0) H5Gclose(H5Gcreate2(file_, "parts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  hid_t g = H5Gcreate2(file_, ("parts/" + name).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::vector<float> xyz;
+  for (const auto& p : mesh.vertices()) xyz.insert(xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
+  std::vector<std::int32_t> tri;
+  for (const auto& t : mesh.triangles()) tri.insert(tri.end(), {t[0], t[1], t[2]});
+  write_2d(g, "rest_vertices", H5T_NATIVE_FLOAT, xyz, 3, "m");
+  write_2d(g, "triangles", H5T_NATIVE_INT32, tri, 3, nullptr);
+  write_string_attr(g, "source", mesh.source());
+  write_string_attr(g, "moves", moves ? "yes" : "no");
+  H5Gclose(g);
+  parts_.push_back({name, mesh.vertices(), static_cast<int>(mesh.triangles().size()), moves});
+}
+
+void H5Output::set_part_motion(int part, const Mat3& rotation, const Vec3& translation) {
+  parts_.at(part).rot = rotation;
+  parts_.at(part).trans = translation;
+}
+
+void H5Output::write_parts(long group) {
+  if (parts_.empty()) return;
+  hid_t pg = H5Gcreate2(group, "parts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (const auto& p : parts_) {
+    if (!p.moves) continue;
+    hid_t g = H5Gcreate2(pg, p.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<float> xyz;
+    for (const auto& v : p.rest) {
+      const Vec3 w = p.rot * v + p.trans;
+      xyz.insert(xyz.end(), {float(w.x()), float(w.y()), float(w.z())});
+    }
+    write_2d(g, "vertices", H5T_NATIVE_FLOAT, xyz, 3, "m");
+    Eigen::Quaterniond q(p.rot);
+    write_1d(g, "rotation_wxyz", H5T_NATIVE_DOUBLE, std::vector<double>{q.w(), q.x(), q.y(), q.z()}, nullptr);
+    write_1d(g, "translation", H5T_NATIVE_DOUBLE, std::vector<double>{p.trans.x(), p.trans.y(), p.trans.z()}, "m");
+    H5Gclose(g);
+  }
+  H5Gclose(pg);
+}
+
+std::vector<std::array<int, 2>> H5Output::write_walls(long group, const Simulation& s) {
+  // the particles' bounding box, widened by the window
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& x : s.state.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  lo -= Vec3::Constant(wall_window);
+  hi += Vec3::Constant(wall_window);
+  std::vector<std::array<int, 2>> sizes;
+  std::vector<std::string> names;
+  hid_t walls = H5Gcreate2(group, "walls", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (const auto& w : s.walls) {
+    if (w.kind != WallKind::mesh || !w.mesh) continue;
+    names.push_back(w.name);
+    hid_t g = H5Gcreate2(walls, w.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    write_1d(g, "origin", H5T_NATIVE_DOUBLE, std::vector<double>{w.origin.x(), w.origin.y(), w.origin.z()}, "m");
+    write_1d(g, "orientation_wxyz", H5T_NATIVE_DOUBLE,
+             std::vector<double>{w.orientation.w(), w.orientation.x(), w.orientation.y(), w.orientation.z()}, nullptr);
+    const Mat3 rot = w.orientation.toRotationMatrix();
+    const auto& V = w.mesh->vertices();
+    std::vector<Vec3> world(V.size());
+    std::vector<int> keep(V.size(), -1);
+    for (size_t k = 0; k < V.size(); ++k) world[k] = rot * V[k] + w.origin;
+    auto inside = [&](const Vec3& p) { return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all(); };
+    std::vector<float> xyz;
+    std::vector<std::int32_t> tri;
+    int nv = 0;
+    for (const auto& t : w.mesh->triangles()) {
+      if (!inside(world[t[0]]) && !inside(world[t[1]]) && !inside(world[t[2]])) continue;
+      for (int v : t) {
+        if (keep[v] < 0) {
+          keep[v] = nv++;
+          xyz.insert(xyz.end(), {float(world[v].x()), float(world[v].y()), float(world[v].z())});
+        }
+        tri.push_back(keep[v]);
+      }
+    }
+    write_2d(g, "window_vertices", H5T_NATIVE_FLOAT, xyz, 3, "m");
+    write_2d(g, "window_triangles", H5T_NATIVE_INT32, tri, 3, nullptr);
+    H5Gclose(g);
+    sizes.push_back({nv, static_cast<int>(tri.size() / 3)});
+  }
+  H5Gclose(walls);
+  if (wall_names_.empty()) wall_names_ = names;
+  return sizes;
 }
 
 void H5Output::write_xdmf() {
@@ -292,6 +382,40 @@ void H5Output::write_xdmf() {
           << snap_bonds_[k] << "\">" << h5 << ":" << g << "/intact_bond_sigma</DataItem>\n  </Attribute>\n";
       }
       o << " </Grid>\n";
+    }
+    o << "</Grid>\n";
+  }
+  // each mesh wall: the part of its surface near the particles, as it moves
+  for (size_t wi = 0; wi < wall_names_.size(); ++wi) {
+    o << "<Grid Name=\"" << wall_names_[wi] << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (int k = 0; k < n_snap_; ++k) {
+      if (wi >= snap_wall_size_[k].size()) continue;
+      const auto [nv, nt] = snap_wall_size_[k][wi];
+      if (nt == 0) continue;  // nothing of it near the particles at that time
+      char g[96];
+      std::snprintf(g, sizeof g, "/snapshots/%06d/walls/%s", k, wall_names_[wi].c_str());
+      o << " <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n  <Time Value=\"" << snap_time_[k] << "\"/>\n"
+        << "  <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << nt << "\">\n"
+        << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << nt << " 3\">" << h5 << ":"
+        << g << "/window_triangles</DataItem>\n  </Topology>\n"
+        << "  <Geometry GeometryType=\"XYZ\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
+        << nv << " 3\">" << h5 << ":" << g << "/window_vertices</DataItem>\n  </Geometry>\n </Grid>\n";
+    }
+    o << "</Grid>\n";
+  }
+  // the machine's parts: the moving ones at each snapshot, the others where they stand
+  for (const auto& p : parts_) {
+    o << "<Grid Name=\"" << p.name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (int k = 0; k < n_snap_; ++k) {
+      char g[96];
+      std::snprintf(g, sizeof g, "/snapshots/%06d/parts/%s/vertices", k, p.name.c_str());
+      const std::string geom = p.moves ? std::string(g) : "/parts/" + p.name + "/rest_vertices";
+      o << " <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n  <Time Value=\"" << snap_time_[k] << "\"/>\n"
+        << "  <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << p.triangles << "\">\n"
+        << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << p.triangles << " 3\">" << h5
+        << ":/parts/" << p.name << "/triangles</DataItem>\n  </Topology>\n"
+        << "  <Geometry GeometryType=\"XYZ\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
+        << p.rest.size() << " 3\">" << h5 << ":" << geom << "</DataItem>\n  </Geometry>\n </Grid>\n";
     }
     o << "</Grid>\n";
   }

@@ -3,10 +3,12 @@
 // for ParaView. Curve rows are flushed every 256 rows and at every snapshot, and the root
 // attribute `status` reads "running" until the run ends, so a killed run leaves a readable
 // file that says so.
+#include <array>
 #include <string>
 #include <vector>
 
 #include "sim/simulation.hpp"
+#include "sim/triangle_mesh.hpp"
 
 namespace sim {
 
@@ -23,13 +25,31 @@ class H5Output {
   void write_static(const Simulation& s);        // particles and the initial bond topology
   void append_curve(const std::vector<double>& row);
   void append_breaks(const std::vector<BondBreakEvent>& events);
-  void write_snapshot(const Simulation& s);      // positions, velocities, intact bonds
+  // Positions, velocities, intact bonds; and each mesh wall's pose with the part of its
+  // surface within `wall_window` of the particles, in world coordinates (for ParaView).
+  void write_snapshot(const Simulation& s);
+  double wall_window = 10e-3;  // m
+  // Machine parts to show beside the particles: a mesh at its rest pose (written once, under
+  // /parts/<name>), and, before each snapshot, each moving part's motion from that pose.
+  void add_part(const std::string& name, const TriangleMesh& mesh, bool moves);
+  void set_part_motion(int part, const Mat3& rotation, const Vec3& translation);  // x = R x_rest + t
   void flush();
   void finish(const std::string& status);        // "complete", "interrupted", "failed: ..."
   const std::string& path() const { return path_; }
 
  private:
   void write_xdmf();
+  std::vector<std::array<int, 2>> write_walls(long group, const Simulation& s);
+  void write_parts(long group);
+  struct Part {
+    std::string name;
+    std::vector<Vec3> rest;
+    int triangles = 0;
+    bool moves = false;
+    Mat3 rot = Mat3::Identity();
+    Vec3 trans = Vec3::Zero();
+  };
+  std::vector<Part> parts_;
   std::string path_, xdmf_path_;
   long file_ = -1;
   long curve_ = -1, breaks_ = -1, break_type_ = -1;
@@ -40,6 +60,8 @@ class H5Output {
   int n_particles_ = 0;
   std::vector<double> snap_time_;
   std::vector<int> snap_bonds_;
+  std::vector<std::string> wall_names_;
+  std::vector<std::vector<std::array<int, 2>>> snap_wall_size_;  // per snapshot, per mesh wall: vertices, triangles
 };
 
 }  // namespace sim

@@ -25,6 +25,26 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<std::array<in
       if (v < 0 || v >= static_cast<int>(vertices_.size()))
         throw UserError("mesh '" + source_ + "' has a triangle with a bad vertex index");
   for (const auto& v : vertices_) bounding_radius_ = std::max(bounding_radius_, v.norm());
+  closed_ = open_edge_count(*this) == 0 && enclosed_volume(*this) > 0;
+  if (closed_) {
+    face_normal_.resize(triangles_.size());
+    vertex_normal_.assign(vertices_.size(), Vec3::Zero());
+    std::map<std::uint64_t, Vec3> edges;
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const auto& f = triangles_[t];
+      const Vec3 n = (vertices_[f[1]] - vertices_[f[0]]).cross(vertices_[f[2]] - vertices_[f[0]]).normalized();
+      face_normal_[t] = n;
+      for (int e = 0; e < 3; ++e) {
+        const int a = f[e], b = f[(e + 1) % 3], c = f[(e + 2) % 3];
+        const Vec3 u = (vertices_[b] - vertices_[a]).normalized(), w = (vertices_[c] - vertices_[a]).normalized();
+        vertex_normal_[a] += std::acos(std::clamp(u.dot(w), -1.0, 1.0)) * n;
+        const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+        auto it = edges.try_emplace(key, Vec3::Zero()).first;
+        it->second += n;
+      }
+    }
+    edge_normal_.assign(edges.begin(), edges.end());
+  }
   fcl_ = std::make_unique<FclMeshData>();
   fcl_->bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Vector3d> pts(vertices_.begin(), vertices_.end());
@@ -54,6 +74,43 @@ void TriangleMesh::candidates(const Mat3& rot, const Vec3& trans, const Vec3& c,
   for (size_t k = 0; k < res.numContacts(); ++k) tris.push_back(static_cast<int>(res.getContact(k).b1));
   std::sort(tris.begin(), tris.end());
   tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+}
+
+Vec3 TriangleMesh::pseudo_normal(const TriangleHit& h) const {
+  switch (h.feature) {
+    case Feature::face: return face_normal_[h.triangle];
+    case Feature::vertex: return vertex_normal_[h.va];
+    case Feature::edge: {
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(h.va, h.vb)) << 32) |
+                                static_cast<std::uint32_t>(std::max(h.va, h.vb));
+      const auto it = std::lower_bound(edge_normal_.begin(), edge_normal_.end(), key,
+                                       [](const auto& e, std::uint64_t k) { return e.first < k; });
+      return it != edge_normal_.end() && it->first == key ? it->second : face_normal_[h.triangle];
+    }
+  }
+  return face_normal_[h.triangle];
+}
+
+bool TriangleMesh::contains(const Vec3& p) const {
+  if (!closed_ || p.norm() > bounding_radius_) return false;
+  // a ray in a direction unlikely to graze an edge of a generated mesh
+  const Vec3 d = Vec3(0.5773, 0.5774, 0.5775).normalized();
+  int crossings = 0;
+  for (const auto& f : triangles_) {
+    // Moeller-Trumbore
+    const Vec3 e1 = vertices_[f[1]] - vertices_[f[0]], e2 = vertices_[f[2]] - vertices_[f[0]];
+    const Vec3 pv = d.cross(e2);
+    const double det = e1.dot(pv);
+    if (std::abs(det) < 1e-30) continue;
+    const Vec3 tv = p - vertices_[f[0]];
+    const double u = tv.dot(pv) / det;
+    if (u < 0 || u > 1) continue;
+    const Vec3 qv = tv.cross(e1);
+    const double v = d.dot(qv) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(qv) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
 }
 
 bool TriangleMesh::near(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
@@ -111,7 +168,7 @@ void TriangleMesh::sphere_contacts(const Mat3& rot, const Vec3& trans, const Vec
     const Feature f = closest_point_on_triangle(cl, vertices_[tri[0]], vertices_[tri[1]],
                                                 vertices_[tri[2]], q, e0, e1);
     const double dist = (cl - q).norm();
-    if (dist >= r || dist == 0.0) continue;
+    if (dist >= r || dist == 0.0) continue;  // (a centre exactly on the surface has no normal)
     TriangleHit h;
     h.triangle = t;
     h.point = rot * q + trans;
@@ -125,6 +182,21 @@ void TriangleMesh::sphere_contacts(const Mat3& rot, const Vec3& trans, const Vec
   std::sort(hits.begin(), hits.end(), [](const TriangleHit& a, const TriangleHit& b) {
     return a.distance != b.distance ? a.distance < b.distance : a.triangle < b.triangle;
   });
+  // Inside a solid: the nearest point's pseudo-normal faces away from the centre. Without this
+  // the contact normal, from the surface to the centre, would pull the sphere further in, and
+  // a sphere deeper than r would pass through the solid with no force at all.
+  if (hits.empty()) return;
+  if (closed_) {
+    const TriangleHit& h0 = hits.front();
+    const Vec3 n_local = pseudo_normal(h0);
+    if ((rot.transpose() * h0.normal).dot(n_local) < 0) {
+      TriangleHit in = h0;
+      in.normal = -h0.normal;
+      in.distance = -h0.distance;
+      out.push_back(in);
+      return;
+    }
+  }
   // One contact per touching feature. A candidate is dropped when an accepted contact already
   // accounts for it: (1) its edge or vertex belongs to the accepted contact's triangle; (2) its
   // point does not rise above the accepted contact's tangent plane (flat or convex mesh: the
@@ -188,10 +260,10 @@ std::shared_ptr<TriangleMesh> make_cylinder_mesh(double radius, double length, i
   v.emplace_back(0, h, 0);
   for (int k = 0; k < segments; ++k) {
     const int a0 = 2 * k, a1 = 2 * k + 1, b0 = 2 * ((k + 1) % segments), b1 = b0 + 1;
-    t.push_back({a0, b0, b1});  // side, outward normal
-    t.push_back({a0, b1, a1});
-    t.push_back({c0, b0, a0});  // cap at -h (normal -y)
-    t.push_back({c0 + 1, a1, b1});  // cap at +h (normal +y)
+    t.push_back({a0, b1, b0});  // side, outward normal
+    t.push_back({a0, a1, b1});
+    t.push_back({c0, a0, b0});  // cap at -h (normal -y)
+    t.push_back({c0 + 1, b1, a1});  // cap at +h (normal +y)
   }
   return std::make_shared<TriangleMesh>(std::move(v), std::move(t), "cylinder");
 }

@@ -18,7 +18,7 @@ struct TriangleHit {
   int triangle;
   Vec3 point;        // closest point on the triangle, world frame
   Vec3 normal;       // unit, from the point to the sphere centre
-  double distance;   // from the point to the sphere centre, m
+  double distance;   // from the point to the sphere centre, m; negative: the centre is inside a closed mesh
   Feature feature;
   int va, vb;        // vertex ids of the feature (edge: both; vertex: va; face: -1)
 };
@@ -34,9 +34,17 @@ class TriangleMesh {
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   const std::string& source() const { return source_; }
   double bounding_radius() const { return bounding_radius_; }  // about the local origin, m
+  // A closed, outward-wound surface (every edge joins two triangles in opposite directions,
+  // positive volume): a solid, whose inside is known.
+  bool closed_solid() const { return closed_; }
+  // Is the point (mesh frame) inside the solid? Ray parity; brute force over the triangles,
+  // for checks, not for the contact loop. False for a mesh that is not a closed solid.
+  bool contains(const Vec3& local_point) const;
 
   // Contacts of a sphere (centre c, radius r, world frame) with the mesh at pose (R, t):
-  // one per distinct touching feature, deepest first.
+  // one per distinct touching feature, deepest first. For a closed solid whose surface the
+  // centre has crossed (closer than r inside), one contact that pushes it back out through the
+  // nearest surface, with a negative distance (overlap r + depth).
   void sphere_contacts(const Mat3& rot, const Vec3& trans, const Vec3& c, double r,
                        std::vector<TriangleHit>& out) const;
   // True if the sphere lies within `margin` of the mesh surface.
@@ -49,6 +57,12 @@ class TriangleMesh {
   std::vector<std::array<int, 3>> triangles_;
   std::string source_;
   double bounding_radius_ = 0;
+  bool closed_ = false;
+  // Angle-weighted pseudo-normals (Baerentzen & Aanaes 2005): the sign of (p - q) . n at the
+  // closest point q tells inside from outside on a face, an edge or a vertex alike.
+  std::vector<Vec3> face_normal_, vertex_normal_;
+  std::vector<std::pair<std::uint64_t, Vec3>> edge_normal_;  // sorted by key (a < b: a * 2^32 + b)
+  Vec3 pseudo_normal(const TriangleHit& h) const;
   std::unique_ptr<FclMeshData> fcl_;
 };
 

@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -85,8 +85,13 @@ add_test(NAME cli.sweep_reduced
 # A coupled cutting run end to end on the reduced scenario (a thin stem, fast feed): it
 # completes, cuts (bonds break) and writes its tables; a missing cutter mesh is one clear error.
 add_test(NAME cli.cutting_reduced_runs_and_cuts
-  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/cutting && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/cutting --threads 1 && grep -q '^status,complete' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && awk -F, '/^broken_bonds/ { exit !($2 > 0) }' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && test $(wc -l < ${PROJECT_BINARY_DIR}/test_out/cutting/curve.csv) -gt 10"
+  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/cutting && mkdir -p ${PROJECT_BINARY_DIR}/test_out/cutting && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/cutting --threads 1 > ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout && grep -q '^status,complete' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && awk -F, '/^broken_bonds/ { exit !($2 > 0) }' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && test $(wc -l < ${PROJECT_BINARY_DIR}/test_out/cutting/curve.csv) -gt 10 && grep -q 'full separation at' ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout && grep -q 'inside the cutter at the end: 0' ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME output.cutting_h5py_reads_layout
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${PROJECT_BINARY_DIR}/test_out/cutting)
+set_tests_properties(cli.cutting_reduced_runs_and_cuts PROPERTIES FIXTURES_SETUP cutting_run)
+set_tests_properties(output.cutting_h5py_reads_layout PROPERTIES FIXTURES_REQUIRED cutting_run
+  ENVIRONMENT "EXPECT_PARTS=cutter,frame,rail_left,rail_right,carriage,clamp,driven_pulley,driver_pulley,belt")
 add_test(NAME cli.cutting_missing_mesh_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "cutting_missing_mesh.toml: key 'cutter.mesh' = .no_such_cutter.obj.: mesh file .*no_such_cutter.obj' does not exist"
           ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/cutting_missing_mesh.toml

@@ -13,7 +13,12 @@ def attr(obj, k):
 assert attr(f, "status") == "complete", attr(f, "status")
 curve = f["curve"][:]
 cols = attr(f["curve"], "columns").split(",")
-assert cols[:3] == ["time", "displacement", "force"], cols
+cutting = attr(f, "test") == "cutting"
+if cutting:
+    assert cols[:3] == ["time", "travel", "sensor_force"], cols
+    assert attr(f["curve"], "units").split(",")[:3] == ["s", "m", "N"]
+else:
+    assert cols[:3] == ["time", "displacement", "force"], cols
 assert curve.shape[1] == len(cols) and curve.shape[0] > 10
 assert np.all(np.diff(curve[:, 0]) > 0), "time must increase"
 b = f["bond_breaks"][:]
@@ -37,10 +42,20 @@ assert f["particles/radius"].attrs["unit"] in (b"m", "m")
 import xml.etree.ElementTree as ET
 root = ET.parse(os.path.join(d, "run.xdmf")).getroot()
 grids = root.find("Domain").findall("Grid")
-assert [g.get("Name") for g in grids] == ["particles", "bonds"], [g.get("Name") for g in grids]
+names = [g.get("Name") for g in grids]
+assert names[:2] == ["particles", "bonds"], names
+# then one collection per mesh wall (the part of it near the particles) and per machine part
+walls = set(f["snapshots"][snaps[0]]["walls"].keys()) if "walls" in f["snapshots"][snaps[0]] else set()
+parts = set(f["parts"].keys()) if "parts" in f else set()
+assert set(names[2:]) <= walls | parts, (names, walls, parts)
+if cutting:
+    assert "cutter" in names, names
+    expect_parts = os.environ.get("EXPECT_PARTS")
+    if expect_parts:
+        assert set(expect_parts.split(",")) <= set(names), (expect_parts, names)
 for g in grids:
     steps = g.findall("Grid")
-    assert len(steps) == len(snaps), (len(steps), len(snaps))
+    assert len(steps) == len(snaps) if g.get("Name") in ("particles", "bonds") else len(steps) <= len(snaps), (len(steps), len(snaps))
     times = [float(s.find("Time").get("Value")) for s in steps]
     assert times == sorted(times)
 n_refs = 0
@@ -56,4 +71,11 @@ for item in root.iter("DataItem"):
 assert n_refs > 4 * len(snaps)
 csv = open(os.path.join(d, "curve.csv")).read().splitlines()
 assert csv[0].startswith("# stemcut") and "complete" in csv[0] and len(csv) == curve.shape[0] + 2
+if cutting:
+    # the cutter's part near the stem is there at the first snapshot, and the moving parts move
+    assert f["snapshots"][snaps[0]]["walls/cutter/window_triangles"].shape[0] > 0
+    for p in parts:
+        if attr(f["parts"][p], "moves") == "yes":
+            v0, v1 = f["snapshots"][snaps[0]]["parts"][p]["vertices"][:], f["snapshots"][snaps[-1]]["parts"][p]["vertices"][:]
+            assert np.abs(v1 - v0).max() > 1e-4, p + " did not move"
 print(f"layout ok: {curve.shape[0]} curve rows, {len(b)} breaks, {n0} bonds, {len(snaps)} snapshots, {n_refs} XDMF references checked")

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "machine/cutter_mesh.hpp"
+#include "machine/cutting_run.hpp"
 #include "sim/mesh_io.hpp"
 
 namespace {
@@ -88,4 +89,34 @@ TEST_CASE("The committed cutter mesh loads through assimp as a closed solid of t
   const auto g = machine::make_cutter_mesh(machine::CutterSpec{});
   CHECK(m->triangles().size() == g->triangles().size());
   CHECK(sim::enclosed_volume(*m) == Approx(sim::enclosed_volume(*g)).epsilon(1e-6));  // assimp reads floats
+}
+
+TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the stem; tilt turns the axis", "[cutter][cutting]") {
+  machine::CuttingSetup s;
+  s.geometry.diameter = 6e-3;
+  s.cut_position = -20e-3;
+  s.approach_gap = 0.5e-3;
+  const double R = 0.2;
+  for (double deg : {0.0, 15.0, 30.0, 45.0}) {
+    for (double tilt : {0.0, 10.0}) {
+      for (bool flat : {true, false}) {
+        s.radial_angle = deg * sim::kPi / 180;
+        s.tilt = tilt * sim::kPi / 180;
+        s.flat_face_to_stubble = flat;
+        const auto p = machine::place_cutter(s, R);
+        INFO("radial " << deg << " deg, tilt " << tilt << " deg, " << (flat ? "flat" : "bevel"));
+        // the contact point is on the rim, in the disc's plane
+        CHECK((p.contact_point - p.centre).norm() == Approx(R).epsilon(1e-12));
+        CHECK(std::abs((p.contact_point - p.centre).dot(p.axis)) < 1e-12);
+        CHECK((p.contact_point - sim::Vec3(-20e-3, 3.5e-3, 0)).norm() < 1e-15);
+        // the radius to it makes the radial angle with the line of feed
+        const sim::Vec3 radius = (p.contact_point - p.centre).normalized();
+        CHECK(std::acos(std::clamp(-radius.y(), -1.0, 1.0)) * 180 / sim::kPi == Approx(deg).margin(1e-9));
+        // the axis: +-x turned by the tilt about the feed direction
+        CHECK(std::abs(p.axis.y()) < 1e-15);
+        CHECK(std::acos(std::abs(p.axis.x())) * 180 / sim::kPi == Approx(tilt).margin(1e-9));
+        CHECK((p.axis.x() > 0) == flat);
+      }
+    }
+  }
 }

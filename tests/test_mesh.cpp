@@ -105,6 +105,53 @@ TEST_CASE("Mesh concave corner: two faces touched give two contacts", "[mesh]") 
   REQUIRE(hits.size() == 2);
 }
 
+TEST_CASE("A sphere whose centre has crossed into a closed mesh is pushed back out, not drawn in", "[mesh]") {
+  const auto b = box(1e-3);
+  REQUIRE(b->closed_solid());
+  const sim::Mat3 I = sim::Mat3::Identity();
+  std::vector<sim::TriangleHit> hits;
+  const double r = 0.5e-3;
+  // centre 0.1 mm inside the top face (z = a): one contact, normal +z, overlap r + 0.1 mm
+  b->sphere_contacts(I, Vec3::Zero(), Vec3(0.2e-3, -0.3e-3, 0.9e-3), r, hits);
+  REQUIRE(hits.size() == 1);
+  CHECK((hits[0].normal - Vec3::UnitZ()).norm() < 1e-12);
+  CHECK(r - hits[0].distance == Approx(0.6e-3));
+  // inside near an edge or a corner: pushed out through the nearest face
+  b->sphere_contacts(I, Vec3::Zero(), Vec3(0.95e-3, 0.96e-3, 0), r, hits);
+  REQUIRE(hits.size() == 1);
+  CHECK((hits[0].normal - Vec3::UnitY()).norm() < 1e-12);
+  CHECK(r - hits[0].distance == Approx(0.54e-3));
+  b->sphere_contacts(I, Vec3::Zero(), Vec3(0.97e-3, 0.95e-3, 0.96e-3), r, hits);
+  REQUIRE(hits.size() == 1);
+  CHECK((hits[0].normal - Vec3::UnitX()).norm() < 1e-12);
+  // outside the same edge: the edge's own contact, as before
+  b->sphere_contacts(I, Vec3::Zero(), Vec3(1.2e-3, 1.2e-3, 0), r, hits);
+  REQUIRE(hits.size() == 1);
+  CHECK(hits[0].feature == sim::Feature::edge);
+  // the force does push it out, and grows through the surface (no drop as the centre crosses)
+  const Vec3 out_side = wall_force(mesh_wall(b), Vec3(0, 0, 1e-3 + 0.05e-3), Vec3::Zero());
+  const Vec3 on_face = wall_force(mesh_wall(b), Vec3(0, 0, 1e-3 - 0.05e-3), Vec3::Zero());
+  CHECK(out_side.z() > 0);
+  CHECK(on_face.z() > out_side.z());
+  // an open sheet has no inside: a sphere behind it is pushed to its back
+  const auto sheet = sim::make_rectangle_mesh(0.02, 0.02, 2, 2);
+  REQUIRE_FALSE(sheet->closed_solid());
+  sheet->sphere_contacts(I, Vec3::Zero(), Vec3(0, 0, -0.1e-3), r, hits);
+  REQUIRE(hits.size() == 1);
+  CHECK((hits[0].normal + Vec3::UnitZ()).norm() < 1e-12);
+}
+
+TEST_CASE("Point in solid: ray parity on a closed mesh", "[mesh]") {
+  const auto b = box(1e-3);
+  CHECK(b->contains(Vec3(0, 0, 0)));
+  CHECK(b->contains(Vec3(0.99e-3, -0.99e-3, 0.5e-3)));
+  CHECK_FALSE(b->contains(Vec3(1.01e-3, 0, 0)));
+  CHECK_FALSE(b->contains(Vec3(0, 0, -5e-3)));
+  const auto c = sim::make_cylinder_mesh(2e-3, 4e-3, 48);  // about y
+  CHECK(c->contains(Vec3(1.9e-3 * std::cos(0.3), 1.5e-3, 1.9e-3 * std::sin(0.3))));
+  CHECK_FALSE(c->contains(Vec3(0, 2.1e-3, 0)));
+}
+
 TEST_CASE("Mesh files: missing, unreadable and empty files are clear errors naming the file", "[mesh][input]") {
   CHECK_THROWS_WITH(sim::load_mesh("no/such/file.stl", 1e-3), Catch::Contains("no/such/file.stl") && Catch::Contains("does not exist"));
   const std::string dir = std::filesystem::temp_directory_path().string();
