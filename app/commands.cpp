@@ -221,6 +221,7 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
 
 int cmd_run(const RunArgs& a) {
   ScenarioReader reader(a.file);
+  for (const auto& kv : a.set) reader.set(kv);
   const std::string name = reader.string("run.name", std::string("run"));
   if (reader.has("run.test") && reader.string("run.test", std::nullopt) == "cutting")
     return run_cutting_scenario(reader, a, name);

@@ -5,6 +5,7 @@
 namespace app {
 struct RunArgs {
   std::string file, out;
+  std::vector<std::string> set;  // key=value overrides
   bool rate_check = false;
   int threads = 0;
 };

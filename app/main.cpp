@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   auto* c_run = cli.add_subcommand("run", "run a scenario file (TOML) and report its results");
   c_run->add_option("file", run.file, "scenario file")->required();
   c_run->add_option("--out", run.out, "output folder (default: out/<run.name>)");
+  c_run->add_option("--set", run.set, "override a scenario key: key=value (TOML value; repeatable), e.g. "
+                                      "--set 'coupling.bullet_step=\"0.05 ms\"'");
   c_run->add_flag("--rate-check", run.rate_check,
                   "run twice, at the scenario's speed and at half of it, and check the peak moves by < 2 %");
   c_run->add_option("--threads", run.threads, "threads (default: the scenario's, else all cores)");

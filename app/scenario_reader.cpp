@@ -55,6 +55,37 @@ void ScenarioReader::overlay(const std::string& path, const std::vector<std::str
   text_ += "\n# ---- parameters from " + path + " (they replace the tables above of the same name)\n" + ss.str();
 }
 
+void ScenarioReader::set(const std::string& a) {
+  const auto eq = a.find('=');
+  auto trim = [](std::string t) {
+    const auto b = t.find_first_not_of(" \t"), e = t.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+  };
+  const std::string key = eq == std::string::npos ? "" : trim(a.substr(0, eq));
+  const std::string value = eq == std::string::npos ? "" : trim(a.substr(eq + 1));
+  if (key.empty() || value.empty() || key.find_first_of(" \t\"'[]") != std::string::npos)
+    throw sim::UserError("--set '" + a + "': expected key=value, e.g. coupling.bullet_step='\"0.05 ms\"' or cutting.radial_angle=\"10 deg\"");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = \"" + value + "\"");  // a bare word: a string
+  }
+  // walk the dotted key, making tables as needed
+  toml::table* t = &root_;
+  std::string rest = key;
+  for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+    const std::string head = rest.substr(0, dot);
+    rest = rest.substr(dot + 1);
+    auto* node = t->get(head);
+    if (!node) t = t->insert_or_assign(head, toml::table{}).first->second.as_table();
+    else if (node->is_table()) t = node->as_table();
+    else throw sim::UserError("--set " + key + ": '" + head + "' is a value in " + path_ + ", not a table");
+  }
+  t->insert_or_assign(rest, *parsed.get("v"));
+  text_ += "\n# ---- set on the command line: " + key + " = " + value + "\n";
+}
+
 void ScenarioReader::fail(const std::string& key, const std::string& value, const std::string& why) const {
   throw sim::UserError(source_of(key) + ": key '" + key + "'" + (value.empty() ? "" : " = " + value) + ": " + why);
 }

@@ -42,6 +42,10 @@ class ScenarioReader {
   // [bond], [contact], [material]); `allowed` lists the tables it may hold. Errors about
   // those keys then name the parameter file.
   void overlay(const std::string& path, const std::vector<std::string>& allowed);
+  // `key=value` from the command line (`stemcut run --set`): the value as TOML (a number, or a
+  // quoted string such as "0.05 ms"; a bare word is taken as a string). It replaces or adds
+  // that key; the scenario text records it.
+  void set(const std::string& assignment);
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
 
  private:

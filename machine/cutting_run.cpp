@@ -84,6 +84,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   // the clamp: every sphere of the stubble end, riding with the carriage
   sim::Clamp clamp;
   clamp.name = "fixture";
+  clamp.stiffness = S.clamp_stiffness;
   for (int p = 0; p < s.model.size(); ++p)
     if (s.state.x[p].x() < -0.5 * L + S.clamp_length) clamp.particles.push_back(p);
   const int ci = s.add_clamp(clamp);
@@ -162,6 +163,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     out->set_attribute("bullet_step", b.step);
     out->set_attribute("substeps", static_cast<double>(res.substeps));
     out->set_attribute("cut_plane_x", S.cut_position);
+    out->set_attribute("cutter_half_thickness", half_thickness);
     out->set_attribute("cutter_face_to_stubble", S.flat_face_to_stubble ? "flat" : "bevel");
     out->write_static(s);
     for (const auto& part : S.parts) out->add_part(part.name, *part.mesh, part.rides != Rides::frame);

@@ -39,6 +39,7 @@ struct CuttingSetup {
   bool flat_face_to_stubble = true;
   double cut_position = -20e-3;     // m, x of the cut plane
   double clamp_length = 20e-3;      // m, of the stubble end in the fixture
+  double clamp_stiffness = 0;       // N/m per clamped sphere (the jaws' pads, sim/clamp.hpp); 0: rigid
   double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: the rim point on the line of feed)
   double tilt = 0;                  // rad, of the cutter's axis from the stem's axis, about the feed direction
   double approach_gap = 0.5e-3;     // m, rim to stem surface at the start

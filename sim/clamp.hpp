@@ -1,9 +1,15 @@
 #pragma once
-// A clamp (a grip of a testing machine): a set of particles held rigidly on a prescribed path.
-// Clamped particles keep their mass for the contact laws but the integrator never accelerates
-// them; their velocity is the clamp's. The clamp's load cell reads what the rest of the
-// specimen exerts on the clamped particles (the bonds and contacts that cross its boundary;
-// forces between two clamped particles cancel in the sum).
+// A clamp (a grip of a testing machine): a set of particles held on a prescribed path.
+// Rigid (stiffness 0, the default): clamped particles keep their mass for the contact laws but
+// the integrator never accelerates them; their velocity is the clamp's. The load cell reads
+// what the rest of the specimen exerts on the clamped particles (the bonds and contacts that
+// cross its boundary; forces between two clamped particles cancel in the sum).
+// Compliant (stiffness > 0): jaws with pads, as a Winkler foundation. Each clamped particle is
+// tied to its anchor (its start position, moved with the clamp) by a spring-damper,
+//   F = k (x_anchor - x) + c (v_clamp - v),  c = 2 zeta sqrt(k m),
+// and is otherwise free; the load cell reads minus the sum of these forces. The load then
+// passes into the jaws along the whole clamped length instead of all at the jaws' edge, where
+// a rigid clamp makes the lattice's weakest section.
 #include <string>
 #include <vector>
 
@@ -19,6 +25,9 @@ struct Clamp {
   Vec3 velocity = Vec3::Zero();      // m/s, in the last step
   Vec3 displacement = Vec3::Zero();  // m, since the start
   Vec3 force = Vec3::Zero();         // N, on the clamp from the specimen, last step
+  double stiffness = 0;              // N/m per particle; 0: rigid
+  double damping_ratio = 1.0;        // of each particle's spring (compliant clamps only)
+  std::vector<Vec3> anchor;          // compliant: the particles' start positions (set by add_clamp)
 };
 
 }  // namespace sim

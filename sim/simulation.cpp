@@ -19,9 +19,13 @@ int Simulation::add_wall(Wall w) {
 int Simulation::add_clamp(Clamp c) {
   if (c.motion.angular.squaredNorm() > 0) throw UserError("clamp '" + c.name + "': only translation is supported");
   if (c.particles.empty()) throw UserError("clamp '" + c.name + "' holds no particle");
+  if (!(c.stiffness >= 0) || !(c.damping_ratio >= 0))
+    throw UserError("clamp '" + c.name + "': stiffness and damping ratio must be >= 0");
+  c.anchor.clear();
   for (int p : c.particles) {
     if (p < 0 || p >= model.size()) throw UserError("clamp '" + c.name + "': particle index out of range");
-    model.fix(p);
+    if (c.stiffness > 0) c.anchor.push_back(state.x[p]);
+    else model.fix(p);
   }
   clamps.push_back(std::move(c));
   return static_cast<int>(clamps.size()) - 1;
@@ -32,6 +36,7 @@ void Simulation::drive_clamps() {
   for (auto& c : clamps) {
     if (!c.external_motion) c.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
     c.displacement += c.velocity * dt;
+    if (c.stiffness > 0) continue;  // compliant: pulled by its springs (clamp_springs)
     for (int p : c.particles) {
       state.v[p] = c.velocity;
       state.w[p].setZero();
@@ -39,9 +44,27 @@ void Simulation::drive_clamps() {
   }
 }
 
+// Compliant clamps: each particle's spring-damper to its anchor, at the new positions; the
+// velocities are the mid-step ones, as for the other incremental laws.
+void Simulation::clamp_springs() {
+  for (auto& c : clamps) {
+    if (!(c.stiffness > 0)) continue;
+    Vec3 sum = Vec3::Zero();
+    for (size_t k = 0; k < c.particles.size(); ++k) {
+      const int p = c.particles[k];
+      const double damp = 2 * c.damping_ratio * std::sqrt(c.stiffness * model.mass[p]);
+      const Vec3 f = c.stiffness * (c.anchor[k] + c.displacement - state.x[p]) + damp * (c.velocity - state.v[p]);
+      state.f[p] += f;
+      sum -= f;
+    }
+    c.force = sum;
+  }
+}
+
 // Load cell: the force on the clamped particles less their own weight and external loads.
 void Simulation::read_clamps() {
   for (auto& c : clamps) {
+    if (c.stiffness > 0) continue;  // its springs' reaction, from clamp_springs
     Vec3 sum = Vec3::Zero();
     for (int p : c.particles) {
       sum += state.f[p] - model.mass[p] * settings.gravity;
@@ -77,6 +100,8 @@ TimeStepReport Simulation::stable_time_step() const {
     kt[i] += k_lin; kt[j] += k_lin;
     kr[i] += k_rot; kr[j] += k_rot;
   }
+  for (const auto& c : clamps)  // a compliant clamp's springs stiffen its particles
+    for (int p : c.particles) kt[p] += c.stiffness;
   for (int p = 0; p < n; ++p) {
     if (kt[p] > 0) r.bond_translation = std::min(r.bond_translation, std::sqrt(model.mass[p] / kt[p]));
     if (kr[p] > 0) r.bond_rotation = std::min(r.bond_rotation, std::sqrt(model.inertia[p] / kr[p]));
@@ -118,6 +143,7 @@ TimeStepReport Simulation::prepare() {
   zero_forces();
   pair_contacts();
   wall_contacts();
+  clamp_springs();
   gather_and_kick(false);  // bonds start stress-free: zero
   read_clamps();
   return r;
@@ -378,6 +404,7 @@ void Simulation::step() {
   // which makes their displacement increments exact: v_half dt = x(t+dt) - x(t).
   pair_contacts();
   wall_contacts();
+  clamp_springs();
   new_breaks.clear();
   update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks);
   total_breaks += static_cast<std::int64_t>(new_breaks.size());

@@ -68,6 +68,7 @@ class Simulation {
   void move_walls();
   void drive_clamps();
   void read_clamps();
+  void clamp_springs();
   void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();

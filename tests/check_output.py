@@ -72,6 +72,9 @@ assert n_refs > 4 * len(snaps)
 csv = open(os.path.join(d, "curve.csv")).read().splitlines()
 assert csv[0].startswith("# stemcut") and "complete" in csv[0] and len(csv) == curve.shape[0] + 2
 if cutting:
+    # the stem is cut at the blade: most breaks within a particle diameter (1 mm) of its faces
+    near = np.abs(b["x"] - f.attrs["cut_plane_x"]) <= f.attrs["cutter_half_thickness"] + 1e-3
+    assert len(b) > 0 and near.mean() >= 0.8, f"only {near.sum()} of {len(b)} breaks at the blade"
     # the cutter's part near the stem is there at the first snapshot, and the moving parts move
     assert f["snapshots"][snaps[0]]["walls/cutter/window_triangles"].shape[0] > 0
     for p in parts:

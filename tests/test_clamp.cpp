@@ -1,0 +1,45 @@
+// A compliant clamp (sim/clamp.hpp): its springs hold a loaded sphere where F = k x says, the
+// load cell reads the load, and a moving clamp drags its spheres along.
+#include <catch2/catch.hpp>
+
+#include "helpers.hpp"
+
+TEST_CASE("Compliant clamp: a sphere under a constant load settles at F / k, and the load cell reads F", "[clamp]") {
+  sim::Simulation s;
+  testing::two_materials(s, 0.5, 0.3, 0.0);
+  s.settings.gravity.setZero();
+  const int p = testing::add_sphere(s, 0.5e-3, sim::Vec3::Zero());
+  const double k = 1e5, F = 2.0;  // N/m, N
+  s.external_force.assign(1, sim::Vec3(F, 0, 0));
+  sim::Clamp c;
+  c.name = "jaw";
+  c.particles = {p};
+  c.stiffness = k;
+  c.damping_ratio = 1.0;
+  const int ci = s.add_clamp(c);
+  s.prepare();
+  // critically damped: settled within a few periods 2 pi sqrt(m / k)
+  const double period = 2 * sim::kPi * std::sqrt(s.model.mass[p] / k);
+  while (s.time < 20 * period) s.step();
+  CHECK(s.state.x[p].x() == Approx(F / k).epsilon(1e-4));
+  CHECK(s.clamps[ci].force.x() == Approx(F).epsilon(1e-4));
+  // the clamp moves at 0.1 m/s: the sphere follows and, its damper tied to the anchor, ends
+  // where the anchor is
+  s.clamps[ci].external_motion = true;
+  s.clamps[ci].velocity = sim::Vec3(0, 0.1, 0);
+  const double t0 = s.time;
+  while (s.time < t0 + 20 * period) s.step();
+  CHECK(s.state.x[p].y() == Approx(0.1 * (s.time - t0)).epsilon(1e-4));
+  CHECK(s.state.v[p].y() == Approx(0.1).epsilon(1e-6));
+}
+
+TEST_CASE("Compliant clamp: bad stiffness is a clear error", "[clamp][input]") {
+  sim::Simulation s;
+  testing::two_materials(s, 0.5, 0.3, 0.0);
+  testing::add_sphere(s, 0.5e-3, sim::Vec3::Zero());
+  sim::Clamp c;
+  c.name = "jaw";
+  c.particles = {0};
+  c.stiffness = -1;
+  CHECK_THROWS_WITH(s.add_clamp(c), Catch::Contains("clamp 'jaw': stiffness and damping ratio must be >= 0"));
+}
