@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "app/lab_run.hpp"
+#include "app/plot_script.hpp"
 #include "app/lab_scenario.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_reader.hpp"
@@ -199,6 +200,11 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
               "Bullet step %.3g s; %.1f s wall\n",
               name.c_str(), r.particles, r.broken_bonds, r.initial_bonds, r.min_cutter_rpm, r.dem_dt, r.substeps,
               setup.bench.step, wall);
+  for (const auto* f : {&r.stubble_face, &r.free_face})
+    std::printf("[%s] %s face: %d columns, Rq %.3f mm, peak-to-valley %.3f mm, mean height %+.3f mm from the cut plane, "
+                "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
+                name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
+                f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
   std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
               r.cutter_mass, r.cutter_inertia,
               setup.cutter_mass_given || setup.cutter_inertia_given ? " (scenario)" : " (cutter mesh and driven pulley at the steel's density)",
@@ -212,7 +218,14 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
       << ",rpm\npeak_clamp_force," << r.peak_clamp_force << ",N\nfirst_contact_time," << r.first_contact_time
       << ",s\nseparation_time," << r.separation_time << ",s\ntravel_at_separation," << r.travel_at_separation
       << ",m\nwall_contact_to_separation," << r.wall_to_separation << ",s\nparticles_inside_cutter,"
-      << r.particles_inside_cutter << ",\nwall_time," << wall << ",s\n";
+      << r.particles_inside_cutter << ",\n";
+  for (const auto* f : {&r.stubble_face, &r.free_face}) {
+    const std::string k = f->side < 0 ? "stubble_" : "free_";
+    sum << k << "rq," << f->rq << ",m\n" << k << "peak_to_valley," << f->peak_to_valley << ",m\n" << k << "mean_height,"
+        << f->mean_height << ",m\n" << k << "damage_mean," << f->damage_mean << ",m\n" << k << "damage_max," << f->damage_max
+        << ",m\n" << k << "broken_bonds," << f->broken_bonds << ",\n" << k << "torn_fraction," << f->torn_fraction << ",\n";
+  }
+  sum << "wall_time," << wall << ",s\n";
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView: stem, bonds, cutter), curve.csv, summary.csv\n", dir.c_str());
   return 0;
 }
@@ -317,6 +330,13 @@ int cmd_mesh_cutter(const CutterMeshArgs& a) {
               a.out.c_str(), m->vertices().size(), m->triangles().size(), machine::bevel_width(c) * 1e3,
               sim::enclosed_volume(*m), sim::open_edge_count(*m), a.unit.c_str());
   return 0;
+}
+
+int cmd_breakmap(const BreakmapArgs& a) {
+  if (!std::filesystem::is_regular_file(a.file)) throw sim::UserError(a.file + ": no such run file (a cutting run's run.h5)");
+  std::string args = "\"" + a.file + "\"";
+  if (!a.out.empty()) args += " \"" + a.out + "\"";
+  return draw_plots("plot_breakmap.py", args, "the break maps") ? 0 : 1;
 }
 
 int cmd_mesh_bench(const BenchMeshArgs& a) {

@@ -27,6 +27,10 @@ struct CutterMeshArgs {
   int teeth = 0;
 };
 int cmd_mesh_cutter(const CutterMeshArgs& a);
+struct BreakmapArgs {
+  std::string file, out;
+};
+int cmd_breakmap(const BreakmapArgs& a);
 struct BenchMeshArgs {
   std::string unit = "mm", out_dir;
 };
@@ -60,6 +64,7 @@ struct BatchArgs {
 int cmd_calibrate(const BatchArgs& a);
 int cmd_joint(const BatchArgs& a);
 int cmd_sweep(const BatchArgs& a);
+int cmd_compare(const BatchArgs& a);
 int cmd_doe_fit(const DoeFitArgs& a);
 int cmd_doe_design(const DoeDesignArgs& a);
 int cmd_run(const RunArgs& a);

@@ -49,13 +49,16 @@ int main(int argc, char** argv) {
                       " to this file (one command per line, for GNU parallel or a Slurm array) instead of running them");
     return c;
   };
-  app::BatchArgs cal, joint, sweep;
+  app::BatchArgs cal, joint, sweep, compare;
   auto* c_cal = batch("calibrate", "the study's calibration sequence (screening, Box-Behnken, central composite, "
                                    "optimum, validation) on our bending test", cal, "scenarios/calibrate.toml", "runs");
   auto* c_joint = batch("joint", "joint calibration on all four lab tests (surrogates + NLopt), with leave-one-test-out "
                                  "checks and the bending-only route beside it", joint, "scenarios/joint.toml", "validations");
   auto* c_sweep = batch("sweep", "preliminary single-factor sweep of a test, to choose calibration ranges", sweep,
                         "scenarios/sweep.toml", "runs");
+  auto* c_cmp = batch("compare", "cutting runs side by side: flat versus bevel face to the stubble, sweeps of the radial "
+                                 "and bevel angles; table, plots, and the study's findings tested", compare,
+                      "scenarios/compare_edges.toml", "cutting runs");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -106,6 +109,11 @@ int main(int argc, char** argv) {
   c_cut->add_option("--max-edge", cut.max_edge, "longest rim segment (default \"0.5 mm\": the particle radius)");
   c_cut->add_option("--unit", cut.unit, "length unit of the file's coordinates (m, cm, mm)");
   c_cut->add_option("--out", cut.out, "output .obj file")->required();
+  app::BreakmapArgs bmap;
+  auto* c_bmap = cli.add_subcommand("breakmap", "PNG maps of a cutting run's broken bonds (per face, on the cut plane, "
+                                                "and along the stem) and of its faces' height");
+  c_bmap->add_option("file", bmap.file, "the run's run.h5")->required();
+  c_bmap->add_option("--out", bmap.out, "folder for the PNGs (default: the file's)");
   app::BenchMeshArgs bmesh;
   auto* c_bmesh = c_mesh->add_subcommand("bench", "the bench's parts (frame, rails, carriage, clamp, pulleys, belt), one OBJ "
                                                   "each, in the bench frame of the default cutting placement");
@@ -116,6 +124,7 @@ int main(int argc, char** argv) {
     if (*c_run) return app::cmd_run(run);
     if (*c_joint) return app::cmd_joint(joint);
     if (*c_sweep) return app::cmd_sweep(sweep);
+    if (*c_cmp) return app::cmd_compare(compare);
     if (*c_val) return app::cmd_validate(val);
     if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }
@@ -124,6 +133,7 @@ int main(int argc, char** argv) {
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
     if (*c_cut) return app::cmd_mesh_cutter(cut);
     if (*c_bmesh) return app::cmd_mesh_bench(bmesh);
+    if (*c_bmap) return app::cmd_breakmap(bmap);
   } catch (const sim::UserError& e) {
     std::fprintf(stderr, "stemcut: error: %s\n", e.what());
     return 2;

@@ -191,6 +191,32 @@ std::vector<int> ScenarioReader::int_list(const std::string& key, std::optional<
   return out;
 }
 
+std::vector<double> ScenarioReader::number_list(const std::string& key) {
+  auto n = lookup(key, false);
+  auto arr = n.as_array();
+  if (!arr || arr->empty()) fail(key, show(*n.node()), "expected a non-empty array of numbers");
+  std::vector<double> out;
+  for (const auto& e : *arr) {
+    const auto v = e.value<double>();
+    if (!v || !std::isfinite(*v)) fail(key, show(*n.node()), "each entry must be a number");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::vector<std::string> ScenarioReader::string_list(const std::string& key) {
+  auto n = lookup(key, false);
+  auto arr = n.as_array();
+  if (!arr || arr->empty()) fail(key, show(*n.node()), "expected a non-empty array of strings");
+  std::vector<std::string> out;
+  for (const auto& e : *arr) {
+    const auto v = e.value<std::string>();
+    if (!v) fail(key, show(*n.node()), "each entry must be a string");
+    out.push_back(*v);
+  }
+  return out;
+}
+
 sim::Vec3 ScenarioReader::vector3(const std::string& key, sim::Dim dim, std::optional<sim::Vec3> def) {
   auto n = lookup(key, def.has_value());
   if (!n) return *def;

@@ -36,6 +36,8 @@ class ScenarioReader {
                      const std::vector<std::string>& allowed);
   std::string string(const std::string& key, std::optional<std::string> def);
   std::vector<int> int_list(const std::string& key, std::optional<std::vector<int>> def, int lo, int hi);
+  std::vector<double> number_list(const std::string& key);       // required, non-empty
+  std::vector<std::string> string_list(const std::string& key);  // required, non-empty
   sim::Vec3 vector3(const std::string& key, sim::Dim dim, std::optional<sim::Vec3> def);
   void check_all_used() const;
   // Replaces whole top-level tables of the scenario with those of a parameter file (e.g.

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 
 #include "machine/coupling.hpp"
+#include "sim/bond_components.hpp"
 #include "sim/mass_properties.hpp"
 #include "stem/packing.hpp"
 
@@ -48,14 +50,8 @@ class SeparationWatch {
   }
   bool separated() {
     const int n = s_.model.size();
-    std::vector<int> parent(n);
-    for (int p = 0; p < n; ++p) parent[p] = p;
-    auto find = [&](int p) {
-      while (parent[p] != p) p = parent[p] = parent[parent[p]];
-      return p;
-    };
-    for (int k = 0; k < s_.bond_model.size(); ++k)
-      if (s_.bonds.intact[k]) parent[find(s_.bond_model.i[k])] = find(s_.bond_model.j[k]);
+    const std::vector<int> comp = sim::bond_components(s_);
+    auto find = [&](int p) { return comp[p]; };
     std::vector<char> held(n, 0);
     for (int p : clamped_) held[find(p)] = 1;
     for (int p : free_)
@@ -139,6 +135,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   b.feed_ramp = 0;
   for (auto& v : s.state.v) v = b.feed_speed * b.feed_direction;
   s.prepare();
+  const std::vector<sim::Vec3> x0 = s.state.x;  // the reference configuration, for the faces
   Bench bench(b);
   bench.set_cutter_speed(S.cutter_speed * 2 * sim::kPi / 60);
   bench.set_carriage_speed(b.feed_speed);
@@ -164,6 +161,9 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     out->set_attribute("substeps", static_cast<double>(res.substeps));
     out->set_attribute("cut_plane_x", S.cut_position);
     out->set_attribute("cutter_half_thickness", half_thickness);
+    // breaks below the blade (-1) are on the stubble's side, above it (+1) on the free end's
+    out->set_reference_plane(sim::Vec3(S.cut_position, 0, 0), b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0),
+                             half_thickness);
     out->set_attribute("cutter_face_to_stubble", S.flat_face_to_stubble ? "flat" : "bevel");
     out->write_static(s);
     for (const auto& part : S.parts) out->add_part(part.name, *part.mesh, part.rides != Rides::frame);
@@ -187,8 +187,11 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
       out->set_part_motion(static_cast<int>(k), R, pivot[k] - R * pivot[k]);
     }
   };
+  std::vector<int> broken;  // bond indices, in order
   const std::function<void()> record_breaks = [&] {
-    if (!s.new_breaks.empty()) out->append_breaks(s.new_breaks);
+    if (s.new_breaks.empty()) return;
+    for (const auto& e : s.new_breaks) broken.push_back(e.bond);
+    if (out) out->append_breaks(s.new_breaks);
   };
   long breaks_seen = 0;
   std::chrono::steady_clock::time_point wall_contact;
@@ -198,7 +201,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
       out->write_snapshot(s);
       next_snapshot += S.snapshot_interval;
     }
-    coupling.advance(out ? record_breaks : std::function<void()>());
+    coupling.advance(record_breaks);
     const BenchSignals& g = bench.signals();
     if (res.first_contact_time < 0 && coupling.cutter_load().force.squaredNorm() > 0) {
       res.first_contact_time = g.time;
@@ -239,7 +242,43 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;
+  // the faces: the stubble's piece (bonded to the clamp) and the free end's (the piece holding
+  // most of the spheres that started beyond the blade), measured where they started
+  {
+    const std::vector<int> comp = sim::bond_components(s);
+    const int stubble = comp[clamp.particles.front()];
+    std::map<int, int> beyond;
+    for (int p = 0; p < s.model.size(); ++p)
+      if (x0[p].x() > S.cut_position + half_thickness && comp[p] != stubble) ++beyond[comp[p]];
+    int free_end = -1, most = 0;
+    for (const auto& [c, count] : beyond)
+      if (count > most) { most = count; free_end = c; }
+    stem::SectionInput in;
+    in.position = x0;
+    in.radius = s.model.radius;
+    in.plane_point = sim::Vec3(S.cut_position, 0, 0);
+    in.plane_normal = b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0);
+    in.blade_half_thickness = half_thickness;
+    for (int p = 0; p < s.model.size(); ++p) in.side.push_back(comp[p] == stubble ? -1 : comp[p] == free_end ? 1 : 0);
+    for (int k : broken) {
+      const int i = s.bond_model.i[k], j = s.bond_model.j[k];
+      const sim::Vec3 mid = 0.5 * (x0[i] + x0[j]);
+      in.breaks.push_back(mid);
+      const int si = in.side[i], sj = in.side[j];
+      // a bond between the two pieces counts for the side of the plane its midpoint is on
+      in.break_side.push_back(si == sj ? si : si == 0 ? sj : sj == 0 ? si
+                                                     : ((mid - in.plane_point).dot(in.plane_normal) < 0 ? -1 : 1));
+    }
+    res.stubble_face = stem::face_quality(in, -1);
+    res.free_face = stem::face_quality(in, +1);
+  }
   if (out) {
+    for (const auto* f : {&res.stubble_face, &res.free_face})
+      out->write_group(f->side < 0 ? "section/stubble" : "section/free",
+                       {{"columns", static_cast<double>(f->columns)}, {"mean_height", f->mean_height}, {"rq", f->rq},
+                        {"peak_to_valley", f->peak_to_valley}, {"damage_mean", f->damage_mean}, {"damage_max", f->damage_max},
+                        {"broken_bonds", static_cast<double>(f->broken_bonds)}, {"torn_fraction", f->torn_fraction}},
+                       {{"u", "m", f->u}, {"v", "m", f->v}, {"height", "m", f->height}});
     move_parts();
     out->write_snapshot(s);
     out->set_attribute("peak_force", res.peak_force);

@@ -18,6 +18,7 @@
 #include "machine/bench_parts.hpp"
 #include "sim/h5_output.hpp"
 #include "sim/simulation.hpp"
+#include "stem/section_quality.hpp"
 #include "stem/specimen.hpp"
 
 namespace machine {
@@ -82,6 +83,8 @@ struct CuttingResult {
   double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2
   int particles_inside_cutter = 0;  // at the end: sphere centres inside the cutter's solid (should be 0)
   bool interrupted = false;
+  // the two faces of the cut (stem/section_quality.hpp), from the bonds and pieces at the end
+  stem::FaceQuality stubble_face, free_face;
 };
 
 // The curve's columns (CSV and HDF5), with their units.

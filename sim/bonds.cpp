@@ -184,8 +184,10 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
     mn[k] = m_n;
     mt[k] = m_t;
     // sigma = -F_n/A + |M_t| R_B / I ; tau = |F_t|/A + |M_n| R_B / J  (tension positive)
-    const double sigma = -f_n * inv_area[k] + m_t.norm() * rb_I[k];
-    const double tau = f_t.norm() * inv_area[k] + std::abs(m_n) * rb_J[k];
+    const double s_pull = -f_n * inv_area[k], s_bend = m_t.norm() * rb_I[k];
+    const double t_shear = f_t.norm() * inv_area[k], t_twist = std::abs(m_n) * rb_J[k];
+    const double sigma = s_pull + s_bend;
+    const double tau = t_shear + t_twist;
     sig[k] = static_cast<float>(sigma);
     ta[k] = static_cast<float>(tau);
     const double rs = sigma * inv_smax[k], rt = tau * inv_tmax[k];
@@ -194,8 +196,14 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
       force_j[k].setZero();
       torque_i[k].setZero();
       torque_j[k].setZero();
+      // the dominant term, each as a fraction of the strength it counts toward
+      const double terms[4] = {s_pull * inv_smax[k], t_shear * inv_tmax[k], s_bend * inv_smax[k], t_twist * inv_tmax[k]};
+      int dom = 0;
+      for (int q = 1; q < 4; ++q)
+        if (terms[q] > terms[dom]) dom = q;
       BondBreakEvent e{step, time, static_cast<std::int32_t>(k), pm.id[i], pm.id[j], 0.5 * (x[i] + x[j]),
-                       rs >= rt ? BreakMode::tension : BreakMode::shear, sigma, tau};
+                       rs >= rt ? BreakMode::tension : BreakMode::shear, sigma, tau,
+                       static_cast<BreakTerm>(dom + 1), s_pull, s_bend, t_shear, t_twist};
 #pragma omp critical(bond_events)
       events.push_back(e);
       return;

@@ -37,7 +37,12 @@ struct BondModel {
   void build_csr(int n_particles);
 };
 
+// Which criterion a bond failed by: the normal stress (sigma > sigma_max) or the shear stress
+// (tau > tau_max), whichever is the larger fraction of its strength.
 enum class BreakMode : std::uint8_t { tension = 1, shear = 2 };
+// Which of the four terms of sigma and tau was the largest fraction of its strength at break:
+// axial pull (-F_n/A), bending (|M_t| R/I), shear force (|F_t|/A) or twist (|M_n| R/J).
+enum class BreakTerm : std::uint8_t { tension = 1, shear = 2, bending = 3, twist = 4 };
 
 struct BondBreakEvent {
   std::int64_t step;
@@ -47,6 +52,8 @@ struct BondBreakEvent {
   Vec3 midpoint;        // m
   BreakMode mode;
   double sigma, tau;    // Pa, at break
+  BreakTerm dominant;
+  double tension_term, bending_term, shear_term, twist_term;  // Pa, the four terms of sigma and tau
 };
 
 struct BondState {

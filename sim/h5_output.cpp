@@ -17,6 +17,9 @@ struct BreakRow {
   double x, y, z;
   std::uint8_t mode;
   double sigma, tau;
+  std::uint8_t dominant;
+  double tension_term, bending_term, shear_term, twist_term;
+  std::int8_t side;
 };
 
 void check(herr_t e, const std::string& what) {
@@ -117,14 +120,24 @@ H5Output::H5Output(const std::string& path, const std::vector<std::string>& cols
   H5Tinsert(break_type_, "mode", HOFFSET(BreakRow, mode), H5T_NATIVE_UINT8);
   H5Tinsert(break_type_, "sigma", HOFFSET(BreakRow, sigma), H5T_NATIVE_DOUBLE);
   H5Tinsert(break_type_, "tau", HOFFSET(BreakRow, tau), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "dominant", HOFFSET(BreakRow, dominant), H5T_NATIVE_UINT8);
+  H5Tinsert(break_type_, "tension_term", HOFFSET(BreakRow, tension_term), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "bending_term", HOFFSET(BreakRow, bending_term), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "shear_term", HOFFSET(BreakRow, shear_term), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "twist_term", HOFFSET(BreakRow, twist_term), H5T_NATIVE_DOUBLE);
+  H5Tinsert(break_type_, "side", HOFFSET(BreakRow, side), H5T_NATIVE_INT8);
   hsize_t dims = 0, maxd = H5S_UNLIMITED, chunk = 512;
   hid_t space = H5Screate_simple(1, &dims, &maxd);
   hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(plist, 1, &chunk);
+  H5Pset_deflate(plist, 4);
   breaks_ = H5Dcreate2(file_, "bond_breaks", break_type_, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   H5Pclose(plist);
   H5Sclose(space);
-  write_string_attr(breaks_, "units", "step:-,time:s,bond:-,id_i:-,id_j:-,x:m,y:m,z:m,mode:1=tension 2=shear,sigma:Pa,tau:Pa");
+  write_string_attr(breaks_, "units",
+                    "step:-,time:s,bond:-,id_i:-,id_j:-,x:m,y:m,z:m,mode:1=sigma criterion 2=tau criterion,sigma:Pa,tau:Pa,"
+                    "dominant:1=tension 2=shear 3=bending 4=twist,tension_term:Pa,bending_term:Pa,shear_term:Pa,twist_term:Pa,"
+                    "side:-1 below the reference plane 0 within it +1 above (0 without a plane)");
   H5Gclose(H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   flush();
 }
@@ -178,6 +191,8 @@ void H5Output::write_static(const Simulation& s) {
   write_1d(g, "normal_strength", H5T_NATIVE_DOUBLE, b.sigma_max, "Pa");
   write_1d(g, "shear_strength", H5T_NATIVE_DOUBLE, b.tau_max, "Pa");
   H5Gclose(g);
+  n_bonds_ = b.size();
+  break_time_.assign(n_bonds_, -1.0f);
   flush();
 }
 
@@ -190,9 +205,17 @@ void H5Output::append_curve(const std::vector<double>& row) {
 void H5Output::append_breaks(const std::vector<BondBreakEvent>& events) {
   if (events.empty()) return;
   std::vector<BreakRow> rows;
-  for (const auto& e : events)
-    rows.push_back({e.step, e.time, e.bond, e.id_i, e.id_j, e.midpoint.x(), e.midpoint.y(),
-                    e.midpoint.z(), static_cast<std::uint8_t>(e.mode), e.sigma, e.tau});
+  for (const auto& e : events) {
+    std::int8_t side = 0;
+    if (has_plane_) {
+      const double h = (e.midpoint - plane_point_).dot(plane_normal_);
+      side = h > plane_half_ ? 1 : h < -plane_half_ ? -1 : 0;
+    }
+    rows.push_back({e.step, e.time, e.bond, e.id_i, e.id_j, e.midpoint.x(), e.midpoint.y(), e.midpoint.z(),
+                    static_cast<std::uint8_t>(e.mode), e.sigma, e.tau, static_cast<std::uint8_t>(e.dominant),
+                    e.tension_term, e.bending_term, e.shear_term, e.twist_term, side});
+    if (e.bond >= 0 && e.bond < static_cast<int>(break_time_.size())) break_time_[e.bond] = static_cast<float>(e.time);
+  }
   hsize_t n = break_rows_ + rows.size();
   check(H5Dset_extent(breaks_, &n), "extending bond_breaks");
   hid_t fs = H5Dget_space(breaks_);
@@ -247,6 +270,11 @@ void H5Output::write_snapshot(const Simulation& s) {
     }
   write_2d(g, "intact_bonds", H5T_NATIVE_INT32, bonds, 2, nullptr);
   write_1d(g, "intact_bond_sigma", H5T_NATIVE_FLOAT, sigma, "Pa");
+  // the cumulative state of every bond (for ParaView's colouring by state and by break time)
+  std::vector<std::uint8_t> state(s.bond_model.size());
+  for (int k = 0; k < s.bond_model.size(); ++k) state[k] = s.bonds.intact[k] ? 0 : 1;
+  write_1d(g, "bond_broken", H5T_NATIVE_UINT8, state, nullptr);
+  write_1d(g, "bond_break_time", H5T_NATIVE_FLOAT, break_time_, "s");
   snap_wall_size_.push_back(write_walls(g, s));
   write_parts(g);
   H5Gclose(g);
@@ -254,6 +282,19 @@ void H5Output::write_snapshot(const Simulation& s) {
   snap_bonds_.push_back(static_cast<int>(bonds.size() / 2));
   ++n_snap_;
   write_xdmf();
+  flush();
+}
+
+void H5Output::write_group(const std::string& path, const std::vector<std::pair<std::string, double>>& attributes,
+                           const std::vector<Column>& columns) {
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t g = H5Gcreate2(file_, path.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  H5Pclose(lcpl);
+  if (g < 0) throw UserError("HDF5 error while creating group " + path);
+  for (const auto& [k, v] : attributes) write_double_attr(g, k, v);
+  for (const auto& c : columns) write_1d(g, c.name.c_str(), H5T_NATIVE_DOUBLE, c.values, c.unit.empty() ? nullptr : c.unit.c_str());
+  H5Gclose(g);
   flush();
 }
 
@@ -352,8 +393,9 @@ void H5Output::write_xdmf() {
   const int n = n_particles_;
   std::ofstream o(xdmf_path_ + ".tmp");
   o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
-  for (int kind = 0; kind < 2; ++kind) {
-    o << "<Grid Name=\"" << (kind == 0 ? "particles" : "bonds")
+  for (int kind = 0; kind < 3; ++kind) {
+    if (kind == 2 && n_bonds_ == 0) continue;
+    o << "<Grid Name=\"" << (kind == 0 ? "particles" : kind == 1 ? "bonds" : "all_bonds")
       << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (int k = 0; k < n_snap_; ++k) {
       char g[32];
@@ -363,6 +405,10 @@ void H5Output::write_xdmf() {
         o << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n"
           << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << n << " 1\">" << h5
           << ":/particles/index</DataItem>\n  </Topology>\n";
+      } else if (kind == 2) {
+        o << "  <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << n_bonds_ << "\">\n"
+          << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << n_bonds_ << " 2\">"
+          << h5 << ":/bonds/particle_index</DataItem>\n  </Topology>\n";
       } else {
         o << "  <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << snap_bonds_[k] << "\">\n"
           << "   <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << snap_bonds_[k] << " 2\">"
@@ -377,6 +423,11 @@ void H5Output::write_xdmf() {
           << n << "\">" << h5 << ":/particles/tag</DataItem>\n  </Attribute>\n";
         o << "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\""
           << n << " 3\">" << h5 << ":" << g << "/velocity</DataItem>\n  </Attribute>\n";
+      } else if (kind == 2) {
+        o << "  <Attribute Name=\"broken\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"UInt\" Precision=\"1\" Dimensions=\""
+          << n_bonds_ << "\">" << h5 << ":" << g << "/bond_broken</DataItem>\n  </Attribute>\n";
+        o << "  <Attribute Name=\"break_time\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
+          << n_bonds_ << "\">" << h5 << ":" << g << "/bond_break_time</DataItem>\n  </Attribute>\n";
       } else {
         o << "  <Attribute Name=\"sigma\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
           << snap_bonds_[k] << "\">" << h5 << ":" << g << "/intact_bond_sigma</DataItem>\n  </Attribute>\n";

@@ -28,10 +28,26 @@ class H5Output {
   // Positions, velocities, intact bonds; and each mesh wall's pose with the part of its
   // surface within `wall_window` of the particles, in world coordinates (for ParaView).
   void write_snapshot(const Simulation& s);
+  // A group of results at `path` (e.g. "section/stubble"): scalar attributes, 1-D float64
+  // datasets, each with its unit ("" for none).
+  struct Column {
+    std::string name, unit;
+    std::vector<double> values;
+  };
+  void write_group(const std::string& path, const std::vector<std::pair<std::string, double>>& attributes,
+                   const std::vector<Column>& columns);
   double wall_window = 10e-3;  // m
   // Machine parts to show beside the particles: a mesh at its rest pose (written once, under
   // /parts/<name>), and, before each snapshot, each moving part's motion from that pose.
   void add_part(const std::string& name, const TriangleMesh& mesh, bool moves);
+  // A reference plane for the break table's `side` (e.g. the cut plane): -1 below it by more
+  // than `half_thickness`, +1 above, 0 within.
+  void set_reference_plane(const Vec3& point, const Vec3& normal, double half_thickness) {
+    has_plane_ = true;
+    plane_point_ = point;
+    plane_normal_ = normal.normalized();
+    plane_half_ = half_thickness;
+  }
   void set_part_motion(int part, const Mat3& rotation, const Vec3& translation);  // x = R x_rest + t
   void flush();
   void finish(const std::string& status);        // "complete", "interrupted", "failed: ..."
@@ -50,6 +66,11 @@ class H5Output {
     Vec3 trans = Vec3::Zero();
   };
   std::vector<Part> parts_;
+  int n_bonds_ = 0;
+  std::vector<float> break_time_;  // per bond, s; -1 while intact
+  bool has_plane_ = false;
+  Vec3 plane_point_ = Vec3::Zero(), plane_normal_ = Vec3::UnitX();
+  double plane_half_ = 0;
   std::string path_, xdmf_path_;
   long file_ = -1;
   long curve_ = -1, breaks_ = -1, break_type_ = -1;

@@ -22,7 +22,8 @@ else:
 assert curve.shape[1] == len(cols) and curve.shape[0] > 10
 assert np.all(np.diff(curve[:, 0]) > 0), "time must increase"
 b = f["bond_breaks"][:]
-for k in ("step", "time", "bond", "id_i", "id_j", "x", "y", "z", "mode", "sigma", "tau"):
+for k in ("step", "time", "bond", "id_i", "id_j", "x", "y", "z", "mode", "sigma", "tau", "dominant",
+          "tension_term", "bending_term", "shear_term", "twist_term", "side"):
     assert k in b.dtype.names, k
 n0 = f["bonds/particle_ids"].shape[0]
 intact_end = int(curve[-1, cols.index("intact_bonds")])
@@ -36,6 +37,24 @@ x0 = f["particles/initial_position"][:]
 lo, hi = x0.min(axis=0) - 1e-3, x0.max(axis=0) + 1e-3
 assert np.all((b["x"] >= lo[0]) & (b["x"] <= hi[0])), "break outside the stem"
 assert set(np.unique(b["mode"])) <= {1, 2}
+assert set(np.unique(b["dominant"])) <= {1, 2, 3, 4}
+# the terms add up to the stresses, and the dominant one is the largest fraction of its strength
+assert np.allclose(b["tension_term"] + b["bending_term"], b["sigma"], rtol=1e-9, atol=1e-3)
+assert np.allclose(b["shear_term"] + b["twist_term"], b["tau"], rtol=1e-9, atol=1e-3)
+# every snapshot's bond states agree with the break table up to its time, break times included
+smax, tmax = f["bonds/normal_strength"][:], f["bonds/shear_strength"][:]
+for sn in snaps:
+    g = f["snapshots"][sn]
+    upto = b[b["time"] <= g.attrs["time"] + 1e-15]
+    broken = g["bond_broken"][:]
+    assert broken.sum() == len(upto), (sn, broken.sum(), len(upto))
+    assert np.all(broken[upto["bond"]] == 1)
+    bt = g["bond_break_time"][:]
+    assert np.allclose(bt[upto["bond"]], upto["time"], rtol=1e-6) and np.all(bt[broken == 0] == -1)
+if len(b):
+    k = b["bond"]
+    frac = np.c_[b["tension_term"] / smax[k], b["shear_term"] / tmax[k], b["bending_term"] / smax[k], b["twist_term"] / tmax[k]]
+    assert np.all(np.argmax(frac, axis=1) + 1 == b["dominant"])
 assert f["particles/radius"].attrs["unit"] in (b"m", "m")
 # The XDMF file: well-formed XML, two temporal collections, and every HDF5 reference points at
 # an existing dataset whose shape is the one declared.
@@ -43,11 +62,11 @@ import xml.etree.ElementTree as ET
 root = ET.parse(os.path.join(d, "run.xdmf")).getroot()
 grids = root.find("Domain").findall("Grid")
 names = [g.get("Name") for g in grids]
-assert names[:2] == ["particles", "bonds"], names
+assert names[:3] == ["particles", "bonds", "all_bonds"], names
 # then one collection per mesh wall (the part of it near the particles) and per machine part
 walls = set(f["snapshots"][snaps[0]]["walls"].keys()) if "walls" in f["snapshots"][snaps[0]] else set()
 parts = set(f["parts"].keys()) if "parts" in f else set()
-assert set(names[2:]) <= walls | parts, (names, walls, parts)
+assert set(names[3:]) <= walls | parts, (names, walls, parts)
 if cutting:
     assert "cutter" in names, names
     expect_parts = os.environ.get("EXPECT_PARTS")
@@ -55,7 +74,7 @@ if cutting:
         assert set(expect_parts.split(",")) <= set(names), (expect_parts, names)
 for g in grids:
     steps = g.findall("Grid")
-    assert len(steps) == len(snaps) if g.get("Name") in ("particles", "bonds") else len(steps) <= len(snaps), (len(steps), len(snaps))
+    assert len(steps) == len(snaps) if g.get("Name") in ("particles", "bonds", "all_bonds") else len(steps) <= len(snaps), (len(steps), len(snaps))
     times = [float(s.find("Time").get("Value")) for s in steps]
     assert times == sorted(times)
 n_refs = 0
@@ -75,6 +94,11 @@ if cutting:
     # the stem is cut at the blade: most breaks within a particle diameter (1 mm) of its faces
     near = np.abs(b["x"] - f.attrs["cut_plane_x"]) <= f.attrs["cutter_half_thickness"] + 1e-3
     assert len(b) > 0 and near.mean() >= 0.8, f"only {near.sum()} of {len(b)} breaks at the blade"
+    # the side of the cut plane: stubble (-1) below the blade, free end (+1) above, 0 within it
+    rel = b["x"] - f.attrs["cut_plane_x"]
+    h = f.attrs["cutter_half_thickness"]
+    expect = np.where(rel > h, 1, np.where(rel < -h, -1, 0))
+    assert np.all(b["side"] == expect), "side of the cut plane"
     # the cutter's part near the stem is there at the first snapshot, and the moving parts move
     assert f["snapshots"][snaps[0]]["walls/cutter/window_triangles"].shape[0] > 0
     for p in parts:
