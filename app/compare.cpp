@@ -201,9 +201,11 @@ int cmd_compare(const BatchArgs& a) {
       {"peak_force", "peak cutting force, sensor (N)"}, {"peak_clamp_force", "peak stem-on-clamp force (N)"},
       {"mean_force", "mean clamp force in contact (N)"}, {"energy", "cutting energy, clamp force x travel (mJ)"},
       {"speed_drop", "cutter speed drop (rpm)"},           {"sharp_drops", "sharp drops"},
+      {"stubble_mean_height", "stubble face height from the cut plane (mm)"},
       {"stubble_rq", "stubble Rq (mm)"},                  {"stubble_peak_to_valley", "stubble peak-to-valley (mm)"},
       {"stubble_damage_mean", "stubble damage depth, mean (mm)"}, {"stubble_damage_max", "stubble damage depth, max (mm)"},
       {"stubble_broken_bonds", "stubble broken bonds"},   {"stubble_torn_fraction", "stubble torn (%)"},
+      {"free_mean_height", "free-end face height from the cut plane (mm)"},
       {"free_rq", "free-end Rq (mm)"},                    {"free_peak_to_valley", "free-end peak-to-valley (mm)"},
       {"free_damage_mean", "free-end damage depth, mean (mm)"}, {"free_damage_max", "free-end damage depth, max (mm)"},
       {"free_broken_bonds", "free-end broken bonds"},     {"free_torn_fraction", "free-end torn (%)"}};
@@ -214,8 +216,9 @@ int cmd_compare(const BatchArgs& a) {
     if (k == "speed_drop") return 600.0 - num(c, "min_cutter_speed");
     const double v = num(c, k);
     if (k.find("torn") != std::string::npos) return 100 * v;
-    if (k.find("rq") != std::string::npos || k.find("peak_to_valley") != std::string::npos || k.find("damage") != std::string::npos)
-      return 1e3 * v;
+    if (k.find("rq") != std::string::npos || k.find("peak_to_valley") != std::string::npos || k.find("damage") != std::string::npos ||
+        k.find("height") != std::string::npos)
+      return std::abs(v) < 1e-12 ? 0.0 : 1e3 * v;  // (a flat face's Rq is 0, not round-off)
     return v;
   };
   std::ofstream csv(dir + "/compare.csv");
@@ -254,25 +257,45 @@ int cmd_compare(const BatchArgs& a) {
     if (c.label == "flat_to_stubble" && complete(c)) flat = &c;
     if (c.label == "bevel_to_stubble" && complete(c)) bevel = &c;
   }
+  // A face counts as cut at the blade when most of it lies within a sphere diameter of the
+  // blade's face (torn < 50 %); otherwise the stem broke somewhere else (e.g. at the jaws), and
+  // comparing those faces would not test the edge.
+  auto at_blade = [&](const Case& c) { return value(c, "stubble_torn_fraction") < 50; };
+  auto where = [&](const Case& c) {
+    return c.label + " (stubble face " + fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
+           fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)";
+  };
   if (flat && bevel) {
     const double rf = value(*flat, "stubble_rq"), rb = value(*bevel, "stubble_rq");
-    md << "- The flat side leaves a smoother stubble than the bevel: **" << (rf < rb ? "yes" : "no") << "**. Stubble Rq "
-       << fmt("%.3f", rf) << " mm with the flat face toward the stubble, " << fmt("%.3f", rb)
-       << " mm with the bevel (torn " << fmt("%.0f", value(*flat, "stubble_torn_fraction")) << " % and "
-       << fmt("%.0f", value(*bevel, "stubble_torn_fraction")) << " %).\n";
+    if (at_blade(*flat) && at_blade(*bevel))
+      md << "- The flat side leaves a smoother stubble than the bevel: **" << (rf < rb ? "yes" : "no") << "**. Stubble Rq "
+         << fmt("%.3f", rf) << " mm with the flat face toward the stubble, " << fmt("%.3f", rb) << " mm with the bevel.\n";
+    else
+      md << "- The flat side leaves a smoother stubble than the bevel: **not testable here**. The stem did not break at "
+         << "the blade in " << (at_blade(*flat) ? "" : where(*flat) + (at_blade(*bevel) ? "" : " and ")) << (at_blade(*bevel) ? "" : where(*bevel))
+         << ". Stubble Rq " << fmt("%.3f", rf) << " mm (flat) and " << fmt("%.3f", rb) << " mm (bevel).\n";
   }
   std::vector<double> ang, dmg;
+  std::string elsewhere;
   for (const auto& c : cases)
     if (c.group == "radial_angle" && complete(c)) {
       ang.push_back(c.angle);
       dmg.push_back(value(c, "stubble_damage_mean"));
+      if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + fmt("%g", c.angle) + " deg";
     }
   if (ang.size() >= 2) {
     const double s = slope(ang, dmg);
-    md << "- A smaller radial angle gives less damage: **" << (s > 0 ? "yes" : "no") << "**. Across " << ang.size()
-       << " angles (" << fmt("%g", *std::min_element(ang.begin(), ang.end())) << " to "
-       << fmt("%g", *std::max_element(ang.begin(), ang.end())) << " deg) the stubble's mean damage depth changes by "
-       << fmt("%+.4f", s) << " mm per degree (least squares).\n";
+    const std::string range = fmt("%g", *std::min_element(ang.begin(), ang.end())) + " to " +
+                              fmt("%g", *std::max_element(ang.begin(), ang.end())) + " deg";
+    if (elsewhere.empty())
+      md << "- A smaller radial angle gives less damage: **" << (s > 0 ? "yes" : "no") << "**. Across " << ang.size()
+         << " angles (" << range << ") the stubble's mean damage depth changes by " << fmt("%+.4f", s)
+         << " mm per degree (least squares).\n";
+    else
+      md << "- A smaller radial angle gives less damage: **not testable here**. At " << elsewhere << " the stem broke away "
+         << "from the blade (stubble torn 100 %), and those breaks set the damage depth. Across the " << ang.size()
+         << " angles (" << range << ") the stubble's mean damage depth changes by " << fmt("%+.4f", s)
+         << " mm per degree (least squares), for what that is worth.\n";
   }
   int with_two = 0, ok_runs = 0;
   for (const auto& c : cases)

@@ -92,6 +92,16 @@ add_test(NAME output.cutting_h5py_reads_layout
 set_tests_properties(cli.cutting_reduced_runs_and_cuts PROPERTIES FIXTURES_SETUP cutting_run)
 set_tests_properties(output.cutting_h5py_reads_layout PROPERTIES FIXTURES_REQUIRED cutting_run
   ENVIRONMENT "EXPECT_PARTS=cutter,frame,rail_left,rail_right,carriage,clamp,driven_pulley,driver_pulley,belt")
+add_test(NAME cli.compare_reduced_table_findings_resume_and_job_list
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.breakmap_draws_the_maps
+  COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut breakmap ${PROJECT_BINARY_DIR}/test_out/cutting/run.h5 --out ${PROJECT_BINARY_DIR}/test_out/cutting/maps && for p in breakmap_stubble breakmap_free breakmap_axial heightmap_stubble heightmap_free; do test -s ${PROJECT_BINARY_DIR}/test_out/cutting/maps/$p.png || exit 1; done"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.breakmap_draws_the_maps PROPERTIES FIXTURES_REQUIRED cutting_run)
+add_test(NAME output.cutting_h5dump_reads_breaks COMMAND h5dump -H -d /bond_breaks ${PROJECT_BINARY_DIR}/test_out/cutting/run.h5)
+set_tests_properties(output.cutting_h5dump_reads_breaks PROPERTIES FIXTURES_REQUIRED cutting_run
+  PASS_REGULAR_EXPRESSION "twist_term")
 add_test(NAME cli.cutting_missing_mesh_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "cutting_missing_mesh.toml: key 'cutter.mesh' = .no_such_cutter.obj.: mesh file .*no_such_cutter.obj' does not exist"
           ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/cutting_missing_mesh.toml

@@ -1,0 +1,20 @@
+#!/bin/sh
+# stemcut compare on the reduced scenarios: the runs, the table, the findings and the plots;
+# rerun: nothing redone; a job list: the commands written, nothing run.
+set -eu
+exe=$1; out=$2
+rm -rf "$out" "$out.jobs"
+"$exe" compare scenarios/tests/reduced/compare.toml --out "$out" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
+test "$(awk -F, 'NR > 1 && $4 == "complete"' "$out/compare.csv" | wc -l)" -eq 4 || { cat "$out/compare.csv"; exit 1; }
+grep -q "Do the study's findings hold here" "$out/compare.md"
+grep -q "The flat side leaves a smoother stubble than the bevel" "$out/compare.md"
+grep -q "A smaller radial angle gives less damage" "$out/compare.md"
+for p in force_overlay_edge.png force_overlay_radial.png metrics_vs_angle.png; do test -s "$out/$p" || { echo "no $p"; exit 1; }; done
+"$exe" compare scenarios/tests/reduced/compare.toml --out "$out" > "$out.log2" 2>&1
+test "$(grep -c 'already done (resumed)' "$out.log2")" -eq 4 || { cat "$out.log2"; exit 1; }
+mkdir -p "$out.jobs"
+"$exe" compare scenarios/tests/reduced/compare.toml --out "$out.jobs" --job-list "$out.jobs/jobs.txt" > "$out.log3" 2>&1
+test "$(wc -l < "$out.jobs/jobs.txt")" -eq 4 || { cat "$out.log3"; cat "$out.jobs/jobs.txt"; exit 1; }
+grep -q "cutting.radial_angle" "$out.jobs/jobs.txt"
+test ! -e "$out.jobs/01_flat_to_stubble/summary.csv"
+echo "compare ok: 4 runs, table, findings, plots; resumed; job list of 4"
