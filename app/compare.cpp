@@ -182,9 +182,11 @@ int cmd_compare(const BatchArgs& a) {
       if (c.id == j.id) return case_done(c);
     return false;
   };
-  // the stamp goes in before the run: a finished run whose settings differ is redone
+  // the stamp goes in before the run, and an old summary goes out: a run finished with other
+  // settings is redone, and one killed part way is never taken for done
   for (const auto& c : cases)
     if (!case_done(c)) {
+      fs::remove(c.job.dir + "/summary.csv");
       std::ofstream st(c.job.dir + "/case.txt");
       st << stamp_of(c);
     }

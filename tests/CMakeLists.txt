@@ -102,6 +102,10 @@ set_tests_properties(cli.breakmap_draws_the_maps PROPERTIES FIXTURES_REQUIRED cu
 add_test(NAME output.cutting_h5dump_reads_breaks COMMAND h5dump -H -d /bond_breaks ${PROJECT_BINARY_DIR}/test_out/cutting/run.h5)
 set_tests_properties(output.cutting_h5dump_reads_breaks PROPERTIES FIXTURES_REQUIRED cutting_run
   PASS_REGULAR_EXPRESSION "twist_term")
+add_test(NAME cli.compare_missing_scenario_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "compare_missing_scenario.toml: key 'compare.scenario' = .*no_such_cutting.toml: no such scenario file"
+          ${PROJECT_BINARY_DIR}/stemcut compare ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_missing_scenario.toml --out ${PROJECT_BINARY_DIR}/test_out/compare_bad
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cutting_missing_mesh_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "cutting_missing_mesh.toml: key 'cutter.mesh' = .no_such_cutter.obj.: mesh file .*no_such_cutter.obj' does not exist"
           ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/cutting_missing_mesh.toml
