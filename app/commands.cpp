@@ -31,6 +31,11 @@ std::atomic<bool> g_interrupt{false};
 void on_signal(int) { g_interrupt = true; }
 
 double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
+std::string fmt_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
 
 }  // namespace
 
@@ -205,6 +210,9 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
                 "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
                 name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
                 f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
+  std::printf("[%s] the clamp holds %d spheres (%s, %s)\n", name.c_str(), r.clamped,
+              setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
+              setup.clamp_stiffness > 0 ? ("compliant, " + fmt_number(setup.clamp_stiffness) + " N/m per sphere").c_str() : "rigid");
   std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
               r.cutter_mass, r.cutter_inertia,
               setup.cutter_mass_given || setup.cutter_inertia_given ? " (scenario)" : " (cutter mesh and driven pulley at the steel's density)",

@@ -81,8 +81,14 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   sim::Clamp clamp;
   clamp.name = "fixture";
   clamp.stiffness = S.clamp_stiffness;
-  for (int p = 0; p < s.model.size(); ++p)
-    if (s.state.x[p].x() < -0.5 * L + S.clamp_length) clamp.particles.push_back(p);
+  double outer = 0;  // the outermost sphere centre's distance from the axis
+  for (int p = 0; p < s.model.size(); ++p) outer = std::max(outer, std::hypot(s.state.x[p].y(), s.state.x[p].z()));
+  for (int p = 0; p < s.model.size(); ++p) {
+    if (!(s.state.x[p].x() < -0.5 * L + S.clamp_length)) continue;
+    // gripping the surface only: the spheres within one radius of the outermost ring
+    if (S.clamp_surface_only && std::hypot(s.state.x[p].y(), s.state.x[p].z()) < outer - s.model.radius[p]) continue;
+    clamp.particles.push_back(p);
+  }
   const int ci = s.add_clamp(clamp);
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
@@ -148,6 +154,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.substeps = coupling.substeps();
   res.dem_dt = s.dt;
   res.particles = s.model.size();
+  res.clamped = static_cast<int>(clamp.particles.size());
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());
   const double max_travel = S.max_travel > 0 ? S.max_travel : S.geometry.diameter + S.approach_gap + 2e-3;
   res.min_cutter_rpm = 1e300;

@@ -41,6 +41,7 @@ struct CuttingSetup {
   double cut_position = -20e-3;     // m, x of the cut plane
   double clamp_length = 20e-3;      // m, of the stubble end in the fixture
   double clamp_stiffness = 0;       // N/m per clamped sphere (the jaws' pads, sim/clamp.hpp); 0: rigid
+  bool clamp_surface_only = false;  // the jaws hold the outer ring of spheres only (the bark), the core rides on its bonds
   double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: the rim point on the line of feed)
   double tilt = 0;                  // rad, of the cutter's axis from the stem's axis, about the feed direction
   double approach_gap = 0.5e-3;     // m, rim to stem surface at the start
@@ -80,6 +81,7 @@ struct CuttingResult {
   double dem_dt = 0;          // s
   long initial_bonds = 0, broken_bonds = 0;
   int particles = 0;
+  int clamped = 0;  // spheres the clamp holds
   double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2
   int particles_inside_cutter = 0;  // at the end: sphere centres inside the cutter's solid (should be 0)
   bool interrupted = false;
