@@ -215,6 +215,7 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.cut_position = r.quantity("cutting.cut_position", Dim::length, c.cut_position);
   c.clamp_length = r.quantity("cutting.clamp_length", Dim::length, c.clamp_length, Range::positive());
   c.clamp_stiffness = r.number("cutting.clamp_stiffness_N_per_m", 0.0, Range::non_negative());
+  c.clamp_locks_rotation = r.choice("cutting.clamp_rotation", std::string("locked"), {"locked", "free"}) == "locked";
   c.clamp_surface_only = r.choice("cutting.clamp_grip", std::string("all"), {"all", "surface"}) == "surface";
   c.radial_angle = r.quantity("cutting.radial_angle", Dim::angle, 0.0, {-80 * sim::kPi / 180, 80 * sim::kPi / 180, false, false});  // +-80 deg
   c.tilt = r.quantity("cutting.tilt", Dim::angle, 0.0, {-45 * sim::kPi / 180, 45 * sim::kPi / 180, false, false});  // +-45 deg

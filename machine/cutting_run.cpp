@@ -81,6 +81,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   sim::Clamp clamp;
   clamp.name = "fixture";
   clamp.stiffness = S.clamp_stiffness;
+  clamp.lock_rotation = S.clamp_locks_rotation;
   double outer = 0;  // the outermost sphere centre's distance from the axis
   for (int p = 0; p < s.model.size(); ++p) outer = std::max(outer, std::hypot(s.state.x[p].y(), s.state.x[p].z()));
   for (int p = 0; p < s.model.size(); ++p) {

@@ -26,6 +26,10 @@ struct Clamp {
   Vec3 displacement = Vec3::Zero();  // m, since the start
   Vec3 force = Vec3::Zero();         // N, on the clamp from the specimen, last step
   double stiffness = 0;              // N/m per particle; 0: rigid
+  // Rigid clamps: hold the particles' rotation too (true), or let them turn on their bonds
+  // (false). A lattice sphere's spin is not the material's: a jaw grips the stem, not the spin
+  // of each sphere, and locking it bends the bonds of the first free layer.
+  bool lock_rotation = true;
   double damping_ratio = 1.0;        // of each particle's spring (compliant clamps only)
   std::vector<Vec3> anchor;          // compliant: the particles' start positions (set by add_clamp)
 };

@@ -24,6 +24,7 @@ struct ParticleModel {
   int add(std::int64_t pid, double r, double density, int mat, std::uint8_t tg);
   // Holds a particle in place (a clamp): it keeps its mass for contact laws but never moves.
   void fix(int i) { inv_mass[i] = 0; inv_inertia[i] = 0; }
+  void fix_translation(int i) { inv_mass[i] = 0; }  // held in place, free to turn
 };
 
 struct ParticleState {

@@ -25,7 +25,8 @@ int Simulation::add_clamp(Clamp c) {
   for (int p : c.particles) {
     if (p < 0 || p >= model.size()) throw UserError("clamp '" + c.name + "': particle index out of range");
     if (c.stiffness > 0) c.anchor.push_back(state.x[p]);
-    else model.fix(p);
+    else if (c.lock_rotation) model.fix(p);
+    else model.fix_translation(p);
   }
   clamps.push_back(std::move(c));
   return static_cast<int>(clamps.size()) - 1;
@@ -39,7 +40,7 @@ void Simulation::drive_clamps() {
     if (c.stiffness > 0) continue;  // compliant: pulled by its springs (clamp_springs)
     for (int p : c.particles) {
       state.v[p] = c.velocity;
-      state.w[p].setZero();
+      if (c.lock_rotation) state.w[p].setZero();
     }
   }
 }

@@ -43,3 +43,28 @@ TEST_CASE("Compliant clamp: bad stiffness is a clear error", "[clamp][input]") {
   c.stiffness = -1;
   CHECK_THROWS_WITH(s.add_clamp(c), Catch::Contains("clamp 'jaw': stiffness and damping ratio must be >= 0"));
 }
+
+TEST_CASE("Rigid clamp with free rotation: the sphere follows the clamp and turns under a torque", "[clamp]") {
+  sim::Simulation s;
+  testing::two_materials(s, 0.5, 0.3, 0.0);
+  s.settings.gravity.setZero();
+  const int p = testing::add_sphere(s, 0.5e-3, sim::Vec3::Zero());
+  sim::Clamp c;
+  c.name = "grip";
+  c.particles = {p};
+  c.lock_rotation = false;
+  c.motion.velocity = sim::Vec3(0.2, 0, 0);
+  s.add_clamp(c);
+  // a constant torque about z, through a second rigid body would be overkill: apply it by hand
+  s.settings.dt = 1e-7;
+  s.prepare();
+  const double T = 1e-6, I = s.model.inertia[p];
+  for (int k = 0; k < 1000; ++k) {
+    s.state.t[p] = sim::Vec3(0, 0, T);  // the step's first half kick uses it
+    s.step();
+  }
+  CHECK(s.state.x[p].x() == Approx(0.2 * s.time).epsilon(1e-9));
+  CHECK(s.state.v[p].x() == Approx(0.2));
+  CHECK(s.state.w[p].z() > 0);  // it turns (locked, it would stay at 0)
+  CHECK(s.state.w[p].z() < T / I * s.time * 1.01);
+}
