@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
 
+#include "machine/bench_mass.hpp"
 #include "machine/coupling.hpp"
-#include "sim/bond_components.hpp"
+#include "machine/cut_pieces.hpp"
 #include "sim/mass_properties.hpp"
 #include "stem/packing.hpp"
 
@@ -38,33 +38,6 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   return p;
 }
 
-namespace {
-
-// The free end is off when no sphere that started beyond the cutter's far face is bonded,
-// directly or through others, to a clamped sphere.
-class SeparationWatch {
- public:
-  SeparationWatch(const sim::Simulation& s, const std::vector<int>& clamped, double beyond_x) : s_(s), clamped_(clamped) {
-    for (int p = 0; p < s.model.size(); ++p)
-      if (s.state.x[p].x() > beyond_x) free_.push_back(p);
-  }
-  bool separated() {
-    const int n = s_.model.size();
-    const std::vector<int> comp = sim::bond_components(s_);
-    auto find = [&](int p) { return comp[p]; };
-    std::vector<char> held(n, 0);
-    for (int p : clamped_) held[find(p)] = 1;
-    for (int p : free_)
-      if (held[find(p)]) return false;
-    return true;
-  }
-
- private:
-  const sim::Simulation& s_;
-  std::vector<int> clamped_, free_;
-};
-
-}  // namespace
 
 CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   if (!S.cutter_mesh) throw sim::UserError("cutting run: no cutter mesh");
@@ -113,30 +86,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   w.external_motion = true;
   const int wi = s.add_wall(std::move(w));
   SeparationWatch watch(s, clamp.particles, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
-  // the bodies' mass properties from the meshes, unless given
-  const double rho = S.materials.steel.density;
-  auto axial = [](const sim::MassProperties& m, const sim::Vec3& a) { return a.dot(m.inertia * a); };
-  const sim::MassProperties cm = sim::mass_properties(*S.cutter_mesh);
-  double cutter_mass = rho * cm.volume, cutter_inertia = rho * axial(cm, sim::Vec3::UnitZ()), carriage_mass = 0;
-  double rotor_inertia = b.motor.rotor_inertia;
-  bool carriage_meshed = false;
-  for (const auto& part : S.parts) {
-    const sim::MassProperties m = sim::mass_properties(*part.mesh);
-    // the pulleys turn about the shaft (the bench frame's x, where the cutter's axis is at no tilt)
-    if (part.rides == Rides::cutter) {
-      cutter_mass += rho * m.volume;
-      cutter_inertia += rho * axial(m, sim::Vec3::UnitX());
-    } else if (part.rides == Rides::motor) {
-      rotor_inertia += rho * axial(m, sim::Vec3::UnitX());
-    } else if (part.rides == Rides::carriage) {
-      carriage_mass += rho * m.volume;
-      carriage_meshed = true;
-    }
-  }
-  if (!S.cutter_mass_given) b.cutter_mass = cutter_mass;
-  if (!S.cutter_inertia_given) b.cutter_inertia = cutter_inertia;
-  if (!S.carriage_mass_given && carriage_meshed) b.carriage_mass = carriage_mass;
-  b.motor.rotor_inertia = rotor_inertia;
+  apply_mesh_masses(b, *S.cutter_mesh, S.parts, S.materials.steel.density,
+                    {S.cutter_mass_given, S.cutter_inertia_given, S.carriage_mass_given});
   // the rig's carriage is at its feed speed before the stem reaches the cutter: so are the
   // carriage, its drive and the stem here, from the start
   b.feed_ramp = 0;
@@ -250,36 +201,11 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;
-  // the faces: the stubble's piece (bonded to the clamp) and the free end's (the piece holding
-  // most of the spheres that started beyond the blade), measured where they started
-  {
-    const std::vector<int> comp = sim::bond_components(s);
-    const int stubble = comp[clamp.particles.front()];
-    std::map<int, int> beyond;
-    for (int p = 0; p < s.model.size(); ++p)
-      if (x0[p].x() > S.cut_position + half_thickness && comp[p] != stubble) ++beyond[comp[p]];
-    int free_end = -1, most = 0;
-    for (const auto& [c, count] : beyond)
-      if (count > most) { most = count; free_end = c; }
-    stem::SectionInput in;
-    in.position = x0;
-    in.radius = s.model.radius;
-    in.plane_point = sim::Vec3(S.cut_position, 0, 0);
-    in.plane_normal = b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0);
-    in.blade_half_thickness = half_thickness;
-    for (int p = 0; p < s.model.size(); ++p) in.side.push_back(comp[p] == stubble ? -1 : comp[p] == free_end ? 1 : 0);
-    for (int k : broken) {
-      const int i = s.bond_model.i[k], j = s.bond_model.j[k];
-      const sim::Vec3 mid = 0.5 * (x0[i] + x0[j]);
-      in.breaks.push_back(mid);
-      const int si = in.side[i], sj = in.side[j];
-      // a bond between the two pieces counts for the side of the plane its midpoint is on
-      in.break_side.push_back(si == sj ? si : si == 0 ? sj : sj == 0 ? si
-                                                     : ((mid - in.plane_point).dot(in.plane_normal) < 0 ? -1 : 1));
-    }
-    res.stubble_face = stem::face_quality(in, -1);
-    res.free_face = stem::face_quality(in, +1);
-  }
+  // the faces, measured where the pieces started
+  const CutFaces faces = measure_faces(s, x0, clamp.particles.front(), broken, S.cut_position,
+                                       b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness);
+  res.stubble_face = faces.stubble;
+  res.free_face = faces.free_end;
   if (out) {
     for (const auto* f : {&res.stubble_face, &res.free_face})
       out->write_group(f->side < 0 ? "section/stubble" : "section/free",
