@@ -210,8 +210,9 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
                 "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
                 name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
                 f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
-  std::printf("[%s] the clamp holds %d spheres (%s, %s)\n", name.c_str(), r.clamped,
+  std::printf("[%s] the clamp holds %d spheres (%s%s, %s)\n", name.c_str(), r.clamped,
               setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
+              setup.top_clamp_length > 0 ? (" and of the free end's last " + fmt_number(setup.top_clamp_length * 1e3) + " mm").c_str() : "",
               setup.clamp_stiffness > 0 ? ("compliant, " + fmt_number(setup.clamp_stiffness) + " N/m per sphere").c_str() : "rigid");
   std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
               r.cutter_mass, r.cutter_inertia,

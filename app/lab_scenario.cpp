@@ -1,5 +1,6 @@
 #include "app/lab_scenario.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "sim/mesh_io.hpp"
@@ -214,6 +215,7 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.bench.step = r.quantity("coupling.bullet_step", Dim::time, c.bench.step, Range::positive());
   c.cut_position = r.quantity("cutting.cut_position", Dim::length, c.cut_position);
   c.clamp_length = r.quantity("cutting.clamp_length", Dim::length, c.clamp_length, Range::positive());
+  c.top_clamp_length = r.quantity("cutting.top_clamp_length", Dim::length, 0.0, Range::non_negative());
   c.clamp_stiffness = r.number("cutting.clamp_stiffness_N_per_m", 0.0, Range::non_negative());
   c.clamp_locks_rotation = r.choice("cutting.clamp_rotation", std::string("locked"), {"locked", "free"}) == "locked";
   c.clamp_surface_only = r.choice("cutting.clamp_grip", std::string("all"), {"all", "surface"}) == "surface";
@@ -226,6 +228,19 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
     throw sim::UserError(r.path() + ": key 'cutting.travel_after_separation' must be >= 0 (leave it out to run to max_travel)");
   c.record_interval = r.quantity("cutting.record_interval", Dim::time, c.record_interval, Range::positive());
   c.snapshot_interval = r.quantity("cutting.snapshot_interval", Dim::time, c.snapshot_interval, Range::positive());
+  // the fixture's two sides must stay clear of the cut (checked here, before any output exists)
+  const double half_length = 0.5 * c.geometry.length;
+  auto mm = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g mm", v * 1e3);
+    return std::string(b);
+  };
+  if (!(c.clamp_length < c.cut_position + half_length))
+    r.fail("cutting.clamp_length", "", "the clamp must end below the cut plane (stem from " + mm(-half_length) +
+                                           ", cut_position " + mm(c.cut_position) + ")");
+  if (!(c.top_clamp_length < half_length - c.cut_position))
+    r.fail("cutting.top_clamp_length", "", "the top clamp must end above the cut plane (stem to " + mm(half_length) +
+                                               ", cut_position " + mm(c.cut_position) + ")");
   return c;
 }
 

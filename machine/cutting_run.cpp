@@ -46,6 +46,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   const double L = S.geometry.length, r_s = 0.5 * S.geometry.diameter;
   if (!(S.clamp_length > 0 && S.clamp_length < S.cut_position + 0.5 * L))
     throw sim::UserError("cutting run: the clamp (clamp_length) must end below the cut plane (cut_position)");
+  if (!(S.top_clamp_length >= 0 && S.top_clamp_length < 0.5 * L - S.cut_position))
+    throw sim::UserError("cutting run: the top clamp (top_clamp_length) must end above the cut plane (cut_position)");
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
@@ -63,6 +65,14 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     if (S.clamp_surface_only && std::hypot(s.state.x[p].y(), s.state.x[p].z()) < outer - s.model.radius[p]) continue;
     clamp.particles.push_back(p);
   }
+  const std::vector<int> stubble_held = clamp.particles;  // the stubble's side of the fixture
+  // held on both sides of the cut: the free end's tip too, in the same fixture
+  if (S.top_clamp_length > 0)
+    for (int p = 0; p < s.model.size(); ++p) {
+      if (!(s.state.x[p].x() > 0.5 * L - S.top_clamp_length)) continue;
+      if (S.clamp_surface_only && std::hypot(s.state.x[p].y(), s.state.x[p].z()) < outer - s.model.radius[p]) continue;
+      clamp.particles.push_back(p);
+    }
   const int ci = s.add_clamp(clamp);
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
@@ -85,7 +95,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   w.orientation = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), b.cutter_axis);
   w.external_motion = true;
   const int wi = s.add_wall(std::move(w));
-  SeparationWatch watch(s, clamp.particles, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
+  SeparationWatch watch(s, stubble_held, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
   apply_mesh_masses(b, *S.cutter_mesh, S.parts, S.materials.steel.density,
                     {S.cutter_mass_given, S.cutter_inertia_given, S.carriage_mass_given});
   // the rig's carriage is at its feed speed before the stem reaches the cutter: so are the
@@ -202,7 +212,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;
   // the faces, measured where the pieces started
-  const CutFaces faces = measure_faces(s, x0, clamp.particles.front(), broken, S.cut_position,
+  const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
                                        b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness);
   res.stubble_face = faces.stubble;
   res.free_face = faces.free_end;

@@ -105,6 +105,13 @@ set_tests_properties(output.cutting_h5dump_reads_breaks PROPERTIES FIXTURES_REQU
 add_test(NAME cli.cutting_clamp_grip_surface_holds_the_outer_ring
   COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/grip_all --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' | grep -q 'the clamp holds 170 spheres (all of the stubble end, rigid)' && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/grip_surface --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' --set cutting.clamp_grip=surface --set cutting.clamp_stiffness_N_per_m=1e6 | grep -q 'the clamp holds 100 spheres (the outer ring only, compliant, 1e+06 N/m per sphere)'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cutting_top_clamp_holds_the_free_end_too
+  COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/top_clamp --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' --set 'cutting.top_clamp_length=\"10 mm\"' | grep -q 'the clamp holds 340 spheres (all of the stubble end and of the free end.s last 10 mm, rigid)'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cutting_top_clamp_past_the_cut_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'cutting.top_clamp_length': the top clamp must end above the cut plane"
+          ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/top_bad --set "cutting.top_clamp_length=\"40 mm\""
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.compare_missing_scenario_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "compare_missing_scenario.toml: key 'compare.scenario' = .*no_such_cutting.toml: no such scenario file"
           ${PROJECT_BINARY_DIR}/stemcut compare ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_missing_scenario.toml --out ${PROJECT_BINARY_DIR}/test_out/compare_bad
