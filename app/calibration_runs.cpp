@@ -144,15 +144,19 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
   return {id, dir, {self_exe(), "run", dir + "/scenario.toml", "--out", dir, "--threads", std::to_string(threads)}};
 }
 
-std::optional<RunSummary> read_run_summary(const std::string& dir) {
-  std::ifstream f(dir + "/summary.csv");
-  if (!f) return std::nullopt;
-  std::string line;
+std::map<std::string, std::string> read_summary_csv(const std::string& dir) {
   std::map<std::string, std::string> v;
+  std::ifstream f(dir + "/summary.csv");
+  std::string line;
   while (std::getline(f, line)) {
     const auto c = calibration::split_csv(line);
     if (c.size() >= 2) v[c[0]] = c[1];
   }
+  return v;
+}
+
+std::optional<RunSummary> read_run_summary(const std::string& dir) {
+  auto v = read_summary_csv(dir);
   if (v["status"] != "complete") return std::nullopt;
   RunSummary r;
   try {

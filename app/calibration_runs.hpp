@@ -57,6 +57,8 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
                               const std::string& header, int threads);
 toml::table parse_scenario(const std::string& path);
 
+// summary.csv of a run as quantity -> value (empty if there is none).
+std::map<std::string, std::string> read_summary_csv(const std::string& dir);
 // summary.csv of a finished `stemcut run` (status complete), else nullopt.
 struct RunSummary {
   double peak = 0, slope = 0;  // N, N/m

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/calibration_runs.hpp"
 #include "app/lab_run.hpp"
 #include "app/plot_script.hpp"
 #include "app/lab_scenario.hpp"
@@ -31,10 +32,13 @@ std::atomic<bool> g_interrupt{false};
 void on_signal(int) { g_interrupt = true; }
 
 double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
-std::string fmt_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+// --unit of the mesh generators: the length unit of the file's coordinates
+double option_length_unit(const std::string& unit) {
+  try {
+    return sim::unit_factor(unit, sim::Dim::length);
+  } catch (const std::invalid_argument& e) {
+    throw sim::UserError("--unit " + unit + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -212,8 +216,8 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
                 f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
   std::printf("[%s] the clamp holds %d spheres (%s%s, %s)\n", name.c_str(), r.clamped,
               setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
-              setup.top_clamp_length > 0 ? (" and of the free end's last " + fmt_number(setup.top_clamp_length * 1e3) + " mm").c_str() : "",
-              setup.clamp_stiffness > 0 ? ("compliant, " + fmt_number(setup.clamp_stiffness) + " N/m per sphere").c_str() : "rigid");
+              setup.top_clamp_length > 0 ? (" and of the free end's last " + fmt("%.3g", setup.top_clamp_length * 1e3) + " mm").c_str() : "",
+              setup.clamp_stiffness > 0 ? ("compliant, " + fmt("%.3g", setup.clamp_stiffness) + " N/m per sphere").c_str() : "rigid");
   std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
               r.cutter_mass, r.cutter_inertia,
               setup.cutter_mass_given || setup.cutter_inertia_given ? " (scenario)" : " (cutter mesh and driven pulley at the steel's density)",
@@ -286,12 +290,7 @@ int cmd_mesh_cylinder(const MeshArgs& a) {
     }
   };
   const double d = q("diameter", a.diameter, sim::Dim::length), len = q("length", a.length, sim::Dim::length);
-  double unit = 0;
-  try {
-    unit = sim::unit_factor(a.unit, sim::Dim::length);
-  } catch (const std::invalid_argument& e) {
-    throw sim::UserError("--unit " + a.unit + ": " + e.what());
-  }
+  const double unit = option_length_unit(a.unit);
   const auto m = sim::make_cylinder_mesh(0.5 * d, len, a.segments);
   std::ostringstream c;
   c << "stemcut mesh cylinder --diameter \"" << a.diameter << "\" --length \"" << a.length << "\" --segments "
@@ -310,12 +309,7 @@ int cmd_mesh_cutter(const CutterMeshArgs& a) {
       throw sim::UserError("--" + opt + " " + v + ": " + e.what());
     }
   };
-  double unit = 0;
-  try {
-    unit = sim::unit_factor(a.unit, sim::Dim::length);
-  } catch (const std::invalid_argument& e) {
-    throw sim::UserError("--unit " + a.unit + ": " + e.what());
-  }
+  const double unit = option_length_unit(a.unit);
   machine::CutterSpec c;
   c.diameter = q("diameter", a.diameter);
   c.thickness = q("thickness", a.thickness);
@@ -349,12 +343,7 @@ int cmd_breakmap(const BreakmapArgs& a) {
 }
 
 int cmd_mesh_bench(const BenchMeshArgs& a) {
-  double unit = 0;
-  try {
-    unit = sim::unit_factor(a.unit, sim::Dim::length);
-  } catch (const std::invalid_argument& e) {
-    throw sim::UserError("--unit " + a.unit + ": " + e.what());
-  }
+  const double unit = option_length_unit(a.unit);
   std::filesystem::create_directories(a.out_dir);
   const machine::BenchLayout layout;
   for (const auto& p : machine::make_bench_parts(layout)) {

@@ -33,16 +33,6 @@ struct Case {
   int sharp_drops = 0;
 };
 
-std::map<std::string, std::string> read_summary(const std::string& dir) {
-  std::map<std::string, std::string> v;
-  std::ifstream f(dir + "/summary.csv");
-  std::string line;
-  while (std::getline(f, line)) {
-    const auto c = calibration::split_csv(line);
-    if (c.size() >= 2) v[c[0]] = c[1];
-  }
-  return v;
-}
 
 std::string stamp_of(const Case& c) {
   std::string s;
@@ -51,7 +41,7 @@ std::string stamp_of(const Case& c) {
 }
 
 bool case_done(const Case& c) {
-  const auto v = read_summary(c.job.dir);
+  const auto v = read_summary_csv(c.job.dir);
   if (v.count("status") == 0 || v.at("status") != "complete") return false;
   std::ifstream f(c.job.dir + "/case.txt");
   std::stringstream ss;
@@ -193,7 +183,7 @@ int cmd_compare(const BatchArgs& a) {
   if (!execute_jobs(js, done, jobs, a.job_list, "compare", "cutting runs", "compare")) return 0;
   int failed = 0;
   for (auto& c : cases) {
-    c.summary = read_summary(c.job.dir);
+    c.summary = read_summary_csv(c.job.dir);
     if (!complete(c)) { ++failed; continue; }
     read_curve(c);
   }

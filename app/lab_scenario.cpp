@@ -1,6 +1,7 @@
 #include "app/lab_scenario.hpp"
 
-#include <cstdio>
+#include "app/calibration_runs.hpp"
+
 #include <filesystem>
 
 #include "sim/mesh_io.hpp"
@@ -230,11 +231,7 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.snapshot_interval = r.quantity("cutting.snapshot_interval", Dim::time, c.snapshot_interval, Range::positive());
   // the fixture's two sides must stay clear of the cut (checked here, before any output exists)
   const double half_length = 0.5 * c.geometry.length;
-  auto mm = [](double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g mm", v * 1e3);
-    return std::string(b);
-  };
+  auto mm = [](double v) { return fmt("%.4g mm", v * 1e3); };
   if (!(c.clamp_length < c.cut_position + half_length))
     r.fail("cutting.clamp_length", "", "the clamp must end below the cut plane (stem from " + mm(-half_length) +
                                            ", cut_position " + mm(c.cut_position) + ")");

@@ -32,6 +32,7 @@ struct Clamp {
   bool lock_rotation = true;
   double damping_ratio = 1.0;        // of each particle's spring (compliant clamps only)
   std::vector<Vec3> anchor;          // compliant: the particles' start positions (set by add_clamp)
+  std::vector<double> damping;       // compliant: each spring's c = 2 zeta sqrt(k m), N s/m (set by add_clamp)
 };
 
 }  // namespace sim

@@ -22,11 +22,17 @@ int Simulation::add_clamp(Clamp c) {
   if (!(c.stiffness >= 0) || !(c.damping_ratio >= 0))
     throw UserError("clamp '" + c.name + "': stiffness and damping ratio must be >= 0");
   c.anchor.clear();
+  c.damping.clear();
   for (int p : c.particles) {
     if (p < 0 || p >= model.size()) throw UserError("clamp '" + c.name + "': particle index out of range");
-    if (c.stiffness > 0) c.anchor.push_back(state.x[p]);
-    else if (c.lock_rotation) model.fix(p);
-    else model.fix_translation(p);
+    if (c.stiffness > 0) {
+      c.anchor.push_back(state.x[p]);
+      c.damping.push_back(2 * c.damping_ratio * std::sqrt(c.stiffness * model.mass[p]));
+    } else if (c.lock_rotation) {
+      model.fix(p);
+    } else {
+      model.fix_translation(p);
+    }
   }
   clamps.push_back(std::move(c));
   return static_cast<int>(clamps.size()) - 1;
@@ -53,8 +59,7 @@ void Simulation::clamp_springs() {
     Vec3 sum = Vec3::Zero();
     for (size_t k = 0; k < c.particles.size(); ++k) {
       const int p = c.particles[k];
-      const double damp = 2 * c.damping_ratio * std::sqrt(c.stiffness * model.mass[p]);
-      const Vec3 f = c.stiffness * (c.anchor[k] + c.displacement - state.x[p]) + damp * (c.velocity - state.v[p]);
+      const Vec3 f = c.stiffness * (c.anchor[k] + c.displacement - state.x[p]) + c.damping[k] * (c.velocity - state.v[p]);
       state.f[p] += f;
       sum -= f;
     }
