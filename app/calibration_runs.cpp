@@ -52,7 +52,7 @@ void write_parameter_file(const std::string& path, const std::string& base_file,
     throw sim::UserError(base_file + ": TOML syntax error: " + std::string(e.description()));
   }
   toml::table p;
-  for (const char* t : {"material", "contact", "bond"})
+  for (const char* t : {"material", "contact", "bond", "tissue"})
     if (base.contains(t)) p.insert(t, *base[t].as_table());
   for (const auto& [sym, v] : values) set_path(p, factor_keys().at(sym), v);
   std::ofstream f(path);

@@ -71,4 +71,10 @@ int cmd_run(const RunArgs& a);
 int cmd_validate(const ValidateArgs& a);
 int cmd_mesh_cylinder(const MeshArgs& a);
 int cmd_bench(const BenchArgs& a);
+struct WoodArgs {
+  double stiffness_ratio = 0.1;  // E_T / E_L
+  double exponent = 2;           // Hankinson's n
+  std::string out;               // parameter file to write ("" = print only)
+};
+int cmd_wood(const WoodArgs& a);
 }  // namespace app

@@ -30,6 +30,32 @@ static void read_solver(ScenarioReader& r, sim::SolverSettings& s) {
   s.max_speed = r.quantity("solver.max_speed", Dim::velocity, s.max_speed, Range::positive());
 }
 
+// [tissue.xylem], [tissue.phloem], [tissue.pith] (docs/scenario.md, "Tissues"). The xylem is
+// [material.stem] with the [bond] values; the others may have their own material and factors on
+// the xylem's bond values. Every table and key is optional: left out, a tissue is the xylem.
+static void read_tissues(ScenarioReader& r, stem::MaterialSpec& m) {
+  const Range weibull{0, 1000, true, false};  // m > 0 (m -> infinity: no scatter)
+  if (r.has("tissue.xylem.weibull_shape")) m.tissues.xylem.weibull_shape = r.number("tissue.xylem.weibull_shape", std::nullopt, weibull);
+  for (const char* name : {"phloem", "pith"}) {
+    const std::string t = std::string("tissue.") + name;
+    stem::TissueSpec& ts = std::string(name) == "phloem" ? m.tissues.phloem : m.tissues.pith;
+    if (r.has(t + ".density") || r.has(t + ".youngs_modulus") || r.has(t + ".poisson")) {
+      sim::Material own = m.stem;
+      own.density = r.quantity(t + ".density", Dim::density, m.stem.density, Range::positive());
+      own.youngs = r.quantity(t + ".youngs_modulus", Dim::pressure, m.stem.youngs, Range::positive());
+      own.poisson = r.number(t + ".poisson", m.stem.poisson, {-1, 0.5, true, true});
+      ts.material = own;
+    }
+    // factors on the xylem's values, in (0, 1]: bark and pith are no stiffer or stronger than wood
+    const Range factor{0, 1, true, false};
+    ts.bond.kn = r.number(t + ".normal_stiffness_factor", 1.0, factor);
+    ts.bond.ks = r.number(t + ".shear_stiffness_factor", 1.0, factor);
+    ts.bond.sigma = r.number(t + ".normal_strength_factor", 1.0, factor);
+    ts.bond.tau = r.number(t + ".shear_strength_factor", 1.0, factor);
+    if (r.has(t + ".weibull_shape")) ts.weibull_shape = r.number(t + ".weibull_shape", std::nullopt, weibull);
+  }
+}
+
 static void read_materials(ScenarioReader& r, stem::MaterialSpec& m) {
   m.stem.density = r.quantity("material.stem.density", Dim::density, stem::cks::density, Range::positive());
   m.stem.youngs = r.quantity("material.stem.youngs_modulus", Dim::pressure, stem::cks::youngs, Range::positive());
@@ -45,6 +71,20 @@ static void read_materials(ScenarioReader& r, stem::MaterialSpec& m) {
   pair("contact.stem_stem", m.stem_stem, stem::cks::e_cks_cks, stem::cks::mu_cks_cks, stem::cks::mur_cks_cks);
   pair("contact.stem_steel", m.stem_steel, stem::cks::e_cks_steel, stem::cks::mu_cks_steel, stem::cks::mur_cks_steel);
   m.mass_from_bulk = r.choice("stem.mass", std::string("bulk"), {"bulk", "particle"}) == "bulk";
+  read_tissues(r, m);
+}
+
+// [bond.across_grain] ratios T/L and [bond.hankinson_exponent] (docs/scenario.md, "Grain").
+// The ratios are in (0, 1]: across the grain wood is neither stiffer nor stronger than along it
+// (USDA Wood Handbook FPL-GTR-190, tables 5-1 and 5-3). Left out: 1, the isotropic lattice.
+static void read_grain(ScenarioReader& r, stem::GrainSpec& g) {
+  const std::pair<const char*, stem::GrainProperty*> props[] = {
+      {"normal_stiffness", &g.kn}, {"shear_stiffness", &g.ks}, {"normal_strength", &g.sigma},
+      {"shear_strength", &g.tau}, {"disk_radius", &g.disk}};
+  for (const auto& [name, prop] : props) {
+    prop->ratio = r.number(std::string("bond.across_grain.") + name + "_ratio", 1.0, {0, 1, true, false});
+    prop->exponent = r.number(std::string("bond.hankinson_exponent.") + name, 2.0, {0, 10, true, false});
+  }
 }
 
 static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
@@ -65,6 +105,8 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   }
   b.contact_radius_factor = r.number("bond.contact_radius_factor", 1.6, {1, 3, false, false});
   b.damping_ratio = r.number("bond.damping_ratio", 0.0, {0, 1, false, false});
+  read_grain(r, b.grain);
+  b.scatter_seed = static_cast<std::uint64_t>(r.integer("bond.scatter_seed", 1, 0, 2147483647));
 }
 
 static void read_loading(ScenarioReader& r, stem::LoadingSpec& t) {

@@ -119,9 +119,17 @@ int main(int argc, char** argv) {
                                                   "each, in the bench frame of the default cutting placement");
   c_bmesh->add_option("--unit", bmesh.unit, "length unit of the files' coordinates (m, cm, mm)");
   c_bmesh->add_option("--out", bmesh.out_dir, "output folder")->required();
+  app::WoodArgs wood;
+  auto* c_wood = cli.add_subcommand("wood", "derive the stem-as-wood bond set (along and across the grain) from the lab "
+                                            "values on the stem packing; print it, optionally write a parameter file");
+  c_wood->add_option("--stiffness-ratio", wood.stiffness_ratio, "E_T / E_L to meet (default 0.1)")
+      ->check(CLI::Range(1e-3, 0.999));
+  c_wood->add_option("--exponent", wood.exponent, "Hankinson's n for every property (default 2)")->check(CLI::Range(0.1, 10.0));
+  c_wood->add_option("--out", wood.out, "write the set as a parameter file (for validate --parameters)");
   CLI11_PARSE(cli, argc, argv);
   try {
     if (*c_run) return app::cmd_run(run);
+    if (*c_wood) return app::cmd_wood(wood);
     if (*c_joint) return app::cmd_joint(joint);
     if (*c_sweep) return app::cmd_sweep(sweep);
     if (*c_cmp) return app::cmd_compare(compare);

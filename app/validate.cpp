@@ -81,7 +81,7 @@ int cmd_validate(const ValidateArgs& a) {
     TestRow t;
     t.scenario = a.scenarios + "/" + f;
     ScenarioReader r(t.scenario);
-    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material"});
+    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material", "tissue"});
     t.name = r.string("run.name", std::string("run"));
     t.setup = read_lab_setup(r);
     r.check_all_used();

@@ -17,6 +17,7 @@ int BondModel::add(int a, int b, const BondParams& p) {
   sigma_max.push_back(p.sigma_max);
   tau_max.push_back(p.tau_max);
   radius.push_back(p.radius);
+  grain_angle.push_back(p.grain_angle);
   const double r2 = p.radius * p.radius;
   area.push_back(kPi * r2);             // A = pi R_B^2
   inertia.push_back(kPi * r2 * r2 / 4);  // I = pi R_B^4 / 4 (bending)
@@ -203,7 +204,7 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
         if (terms[q] > terms[dom]) dom = q;
       BondBreakEvent e{step, time, static_cast<std::int32_t>(k), pm.id[i], pm.id[j], 0.5 * (x[i] + x[j]),
                        rs >= rt ? BreakMode::tension : BreakMode::shear, sigma, tau,
-                       static_cast<BreakTerm>(dom + 1), s_pull, s_bend, t_shear, t_twist};
+                       static_cast<BreakTerm>(dom + 1), s_pull, s_bend, t_shear, t_twist, m.grain_angle[k]};
 #pragma omp critical(bond_events)
       events.push_back(e);
       return;

@@ -17,11 +17,16 @@ struct BondParams {
   double sigma_max = 0;  // normal (tensile) strength, Pa
   double tau_max = 0;    // shear strength, Pa
   double radius = 0;     // bond disk radius R_B, m
+  // The bond's angle to the specimen's grain axis at creation, rad (0 = along the grain,
+  // pi/2 = across it). The engine only carries it to the output and the break events; the
+  // caller that knows the grain sets the properties above from it (stem/grain.hpp).
+  double grain_angle = 0;
 };
 
 struct BondModel {
   std::vector<int> i, j;                 // particle indices, i < j
   std::vector<double> kn, ks, sigma_max, tau_max, radius;
+  std::vector<double> grain_angle;       // rad, BondParams::grain_angle
   std::vector<double> area, inertia, polar;  // A, I, J
   // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau)
   std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
@@ -54,6 +59,7 @@ struct BondBreakEvent {
   double sigma, tau;    // Pa, at break
   BreakTerm dominant;
   double tension_term, bending_term, shear_term, twist_term;  // Pa, the four terms of sigma and tau
+  double grain_angle;   // rad, the bond's angle to the grain axis (BondParams::grain_angle)
 };
 
 struct BondState {

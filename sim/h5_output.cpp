@@ -20,6 +20,7 @@ struct BreakRow {
   std::uint8_t dominant;
   double tension_term, bending_term, shear_term, twist_term;
   std::int8_t side;
+  double grain_angle;
 };
 
 void check(herr_t e, const std::string& what) {
@@ -126,6 +127,7 @@ H5Output::H5Output(const std::string& path, const std::vector<std::string>& cols
   H5Tinsert(break_type_, "shear_term", HOFFSET(BreakRow, shear_term), H5T_NATIVE_DOUBLE);
   H5Tinsert(break_type_, "twist_term", HOFFSET(BreakRow, twist_term), H5T_NATIVE_DOUBLE);
   H5Tinsert(break_type_, "side", HOFFSET(BreakRow, side), H5T_NATIVE_INT8);
+  H5Tinsert(break_type_, "grain_angle", HOFFSET(BreakRow, grain_angle), H5T_NATIVE_DOUBLE);
   hsize_t dims = 0, maxd = H5S_UNLIMITED, chunk = 512;
   hid_t space = H5Screate_simple(1, &dims, &maxd);
   hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
@@ -137,7 +139,8 @@ H5Output::H5Output(const std::string& path, const std::vector<std::string>& cols
   write_string_attr(breaks_, "units",
                     "step:-,time:s,bond:-,id_i:-,id_j:-,x:m,y:m,z:m,mode:1=sigma criterion 2=tau criterion,sigma:Pa,tau:Pa,"
                     "dominant:1=tension 2=shear 3=bending 4=twist,tension_term:Pa,bending_term:Pa,shear_term:Pa,twist_term:Pa,"
-                    "side:-1 below the reference plane 0 within it +1 above (0 without a plane)");
+                    "side:-1 below the reference plane 0 within it +1 above (0 without a plane),"
+                    "grain_angle:rad (the bond's angle to the grain axis: 0 along, pi/2 across)");
   H5Gclose(H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   flush();
 }
@@ -190,6 +193,7 @@ void H5Output::write_static(const Simulation& s) {
   write_1d(g, "shear_stiffness", H5T_NATIVE_DOUBLE, b.ks, "N/m^3");
   write_1d(g, "normal_strength", H5T_NATIVE_DOUBLE, b.sigma_max, "Pa");
   write_1d(g, "shear_strength", H5T_NATIVE_DOUBLE, b.tau_max, "Pa");
+  write_1d(g, "grain_angle", H5T_NATIVE_DOUBLE, b.grain_angle, "rad");
   H5Gclose(g);
   n_bonds_ = b.size();
   break_time_.assign(n_bonds_, -1.0f);
@@ -213,7 +217,7 @@ void H5Output::append_breaks(const std::vector<BondBreakEvent>& events) {
     }
     rows.push_back({e.step, e.time, e.bond, e.id_i, e.id_j, e.midpoint.x(), e.midpoint.y(), e.midpoint.z(),
                     static_cast<std::uint8_t>(e.mode), e.sigma, e.tau, static_cast<std::uint8_t>(e.dominant),
-                    e.tension_term, e.bending_term, e.shear_term, e.twist_term, side});
+                    e.tension_term, e.bending_term, e.shear_term, e.twist_term, side, e.grain_angle});
     if (e.bond >= 0 && e.bond < static_cast<int>(break_time_.size())) break_time_[e.bond] = static_cast<float>(e.time);
   }
   hsize_t n = break_rows_ + rows.size();

@@ -1,6 +1,7 @@
 #include "sim/material.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace sim {
 
@@ -42,6 +43,15 @@ void MaterialTable::set_pair(int a, int b, const PairCoefficients& c) {
   coeffs_[a * size() + b] = c;
   coeffs_[b * size() + a] = c;
   coeff_set_[a * size() + b] = coeff_set_[b * size() + a] = 1;
+}
+
+void MaterialTable::require_pair(int a, int b) const {
+  if (a < 0 || b < 0 || a >= size() || b >= size())
+    throw UserError("material index " + std::to_string(a < 0 || a >= size() ? a : b) + " is not defined (" +
+                    std::to_string(size()) + " materials)");
+  if (!has_pair(a, b))
+    throw UserError("materials '" + materials_[a].name + "' and '" + materials_[b].name +
+                    "' can touch in this run but their pair has no contact coefficients (restitution, friction)");
 }
 
 void MaterialTable::finalize() {

@@ -43,8 +43,13 @@ class MaterialTable {
   void set_pair(int a, int b, const PairCoefficients& c);
   const Material& operator[](int id) const { return materials_[id]; }
   int size() const { return static_cast<int>(materials_.size()); }
-  // Mixed properties of the pair (a, b); throws if the pair coefficients were never set.
+  // Mixed properties of the pair (a, b), as finalize() formed them (no check here: it is on
+  // the contact hot path; Simulation::prepare refuses a run in which an unset pair can touch).
   const PairProps& pair(int a, int b) const { return props_[a * size() + b]; }
+  bool has_pair(int a, int b) const { return coeff_set_[a * size() + b] != 0; }
+  // Throws a UserError naming both materials if the pair (a, b) has no coefficients: an unset
+  // pair would otherwise get E* = 0, that is no contact force at all.
+  void require_pair(int a, int b) const;
   void finalize();  // forms every PairProps; call after all materials and pairs are set
 
  private:

@@ -123,6 +123,21 @@ TimeStepReport Simulation::stable_time_step() const {
 
 TimeStepReport Simulation::prepare() {
   materials.finalize();
+  // Every material pair that can touch must have coefficients: the particles' materials among
+  // themselves and with every wall's.
+  {
+    std::vector<char> used(materials.size(), 0);
+    for (int m : model.material) {
+      if (m < 0 || m >= materials.size()) materials.require_pair(m, m);  // names the bad index
+      used[m] = 1;
+    }
+    for (int a = 0; a < materials.size(); ++a) {
+      if (!used[a]) continue;
+      for (int b = a; b < materials.size(); ++b)
+        if (used[b]) materials.require_pair(a, b);
+      for (const Wall& w : walls) materials.require_pair(a, w.material);
+    }
+  }
   // threads = 0 means the process default (OMP_NUM_THREADS, else all cores), also after an
   // earlier simulation in this process asked for another count
   static const int default_threads = omp_get_max_threads();

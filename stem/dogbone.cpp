@@ -63,11 +63,12 @@ Packing pack_dogbone(const DogboneSpec& d) {
     const double x = -0.5 * L + (layer + 0.5) * h;
     // whole rings inside the profile: outer cell edge (n + 0.5) h <= R(x)
     const int n = std::max(0, static_cast<int>(std::floor(d.profile_radius(x) / h - 0.5 + 1e-9)));
-    p.sites.push_back({sim::Vec3(x, 0, 0), r, n == 0 ? phloem : xylem, layer, 0});
+    // all xylem: a 1.1 mm neck is machined out of the wood, bark and pith are gone
+    p.sites.push_back({sim::Vec3(x, 0, 0), r, xylem, layer, 0});
     for (int k = 1; k <= n; ++k)
       for (int j = 0; j < 6 * k; ++j) {
         const double a = 2 * kPi * j / (6 * k);
-        p.sites.push_back({sim::Vec3(x, k * h * std::cos(a), k * h * std::sin(a)), r, k == n ? phloem : xylem,
+        p.sites.push_back({sim::Vec3(x, k * h * std::cos(a), k * h * std::sin(a)), r, xylem,
                            layer, k});
       }
   }

@@ -130,6 +130,7 @@ LabResult run_lab(const LabSetup& setup, const RunOptions& opt) {
     if (res.specimen.affine_axial_modulus > 0)
       m << "; lattice axial modulus (affine estimate) " << res.specimen.affine_axial_modulus << " Pa";
     log(m.str());
+    log(describe_census(bond_census(s)));
     if (!rig.notes.empty()) log(rig.notes);
   }
 

@@ -48,7 +48,7 @@ Packing pack_cylinder(const CylinderSpec& spec) {
   }
   for (int L = 0; L < p.layers; ++L) {
     const double x = -0.5 * spec.length + (L + 0.5) * p.layer_thickness;
-    p.sites.push_back({sim::Vec3(x, 0, 0), spec.particle_radius, xylem, L, 0});
+    p.sites.push_back({sim::Vec3(x, 0, 0), spec.particle_radius, pith, L, 0});  // the central cell
     for (size_t k = 0; k < spec.rings.size(); ++k) {
       const int c = spec.rings[k];
       const double rc = p.ring_centroid[k + 1];

@@ -8,7 +8,9 @@
 
 namespace stem {
 
-enum Tissue : std::uint8_t { xylem = 0, phloem = 1 };
+// The particle tag of each tissue (stem/tissue.hpp): the outer ring is the phloem, the central
+// cell of the stem's O-grid the pith, the rest the xylem.
+enum Tissue : std::uint8_t { xylem = 0, phloem = 1, pith = 2 };
 
 struct CylinderSpec {
   double diameter = 6e-3;           // m

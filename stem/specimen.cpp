@@ -1,6 +1,7 @@
 #include "stem/specimen.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 namespace stem {
 
@@ -47,19 +48,38 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
                             const MaterialSpec& mat, const BondSpec& bond_given) {
   if (p.sites.empty()) throw sim::UserError("the specimen packing holds no sphere");
   const BondSpec bond = bond_given.scaled_to(p.sites.front().radius);
+  // materials: the xylem (the stem's material) 0 and steel 1, as the fixtures expect
+  // (stem/fixtures.hpp), then a material for each other tissue that has its own
   const int m_stem = s.materials.add(mat.stem);
   const int m_steel = s.materials.add(mat.steel);
-  s.materials.set_pair(m_stem, m_stem, mat.stem_stem);
-  s.materials.set_pair(m_stem, m_steel, mat.stem_steel);
+  int tissue_material[3] = {m_stem, m_stem, m_stem};
+  for (Tissue t : {Tissue::phloem, Tissue::pith}) {
+    const auto& own = mat.tissues.of(t).material;
+    if (!own) continue;
+    sim::Material m = *own;
+    m.name = mat.stem.name + "_" + tissue_name(t);
+    tissue_material[t] = s.materials.add(m);
+  }
+  // every stem tissue touches the others with the stem's coefficients and steel with the
+  // stem-steel ones
+  std::vector<int> stem_materials{m_stem};
+  for (int t : {1, 2})
+    if (tissue_material[t] != m_stem) stem_materials.push_back(tissue_material[t]);
+  for (int a : stem_materials) {
+    for (int b : stem_materials) s.materials.set_pair(a, b, mat.stem_stem);
+    s.materials.set_pair(a, m_steel, mat.stem_steel);
+  }
   SpecimenInfo info;
   info.stem_mass = mat.stem.density * v_stem;
-  info.particle_density = mat.mass_from_bulk ? mat.stem.density * v_stem / p.sphere_volume()
-                                             : mat.stem.density;
+  // "bulk": every sphere's density is its tissue's x (the solid's volume / the spheres')
+  auto sphere_density = [&](double rho) { return mat.mass_from_bulk ? rho * v_stem / p.sphere_volume() : rho; };
+  info.particle_density = sphere_density(mat.stem.density);
   info.z_min = 1e300;
   info.z_max = -1e300;
   for (size_t k = 0; k < p.sites.size(); ++k) {
     const auto& site = p.sites[k];
-    s.model.add(static_cast<std::int64_t>(k), site.radius, info.particle_density, m_stem, site.tissue);
+    const int m = tissue_material[site.tissue];
+    s.model.add(static_cast<std::int64_t>(k), site.radius, sphere_density(s.materials[m].density), m, site.tissue);
     info.z_min = std::min(info.z_min, site.x.z() - site.radius);
     info.z_max = std::max(info.z_max, site.x.z() + site.radius);
   }
@@ -67,10 +87,27 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   for (size_t k = 0; k < p.sites.size(); ++k) s.state.x[k] = p.sites[k].x;
   if (!(bond.contact_radius_factor >= 1.0))
     throw sim::UserError("bond contact radius factor must be at least 1");
+  const sim::Vec3 axis = sim::Vec3::UnitX();  // the grain: every packing's axis is x
+  const GrainSpec& g = bond.grain;
   info.bonds = sim::create_bonds(
       s.bond_model, s.model, s.state, bond.contact_radius_factor, [&](int a, int b) {
-        return sim::BondParams{bond.kn, bond.ks, bond.sigma_max, bond.tau_max,
-                               bond.disk_radius(s.model.radius[a], s.model.radius[b])};
+        const double theta = grain_angle(s.state.x[b] - s.state.x[a], axis);
+        const Tissue ta = static_cast<Tissue>(s.model.tag[a]), tb = static_cast<Tissue>(s.model.tag[b]);
+        const TissueSpec &sa = mat.tissues.of(ta), &sb = mat.tissues.of(tb);
+        const TissueBondFactors f = bond_factors_between(sa.bond, sb.bond);
+        sim::BondParams q{g.kn.at(bond.kn, theta) * f.kn, g.ks.at(bond.ks, theta) * f.ks,
+                          g.sigma.at(bond.sigma_max, theta) * f.sigma, g.tau.at(bond.tau_max, theta) * f.tau,
+                          g.disk.at(bond.disk_radius(s.model.radius[a], s.model.radius[b]), theta), theta};
+        // scatter with the wider spread of the two tissues (the smaller Weibull shape)
+        double m = sa.weibull_shape > 0 ? sa.weibull_shape : sb.weibull_shape;
+        if (sb.weibull_shape > 0) m = std::min(m, sb.weibull_shape);
+        if (m > 0) {  // one factor on both strengths: a flaw weakens the bond in every mode
+          const double x = weibull_strength_factor(m, bond.scatter_seed, s.model.id[a], s.model.id[b]);
+          q.sigma_max *= x;
+          q.tau_max *= x;
+        }
+        ++info.family_count[static_cast<int>(grain_family(theta))];
+        return q;
       });
   s.bond_model.set_damping(bond.damping_ratio, s.model);
   s.bonds.init(s.bond_model, s.state);
@@ -88,6 +125,48 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   info.layers = p.layers;
   info.per_layer = p.per_layer;
   return info;
+}
+
+BondCensus bond_census(const sim::Simulation& s) {
+  BondCensus c;
+  const auto& b = s.bond_model;
+  int n[3] = {0, 0, 0};
+  for (int k = 0; k < b.size(); ++k) {
+    const int f = static_cast<int>(grain_family(b.grain_angle[k]));
+    ++c.by_family[f];
+    int ta = s.model.tag[b.i[k]], tb = s.model.tag[b.j[k]];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta < 3 && tb < 3) ++c.by_tissues[ta][tb];
+    c.mean_kn[f] += b.kn[k];
+    c.mean_sigma[f] += b.sigma_max[k];
+    c.mean_tau[f] += b.tau_max[k];
+    ++n[f];
+  }
+  for (int f = 0; f < 3; ++f)
+    if (n[f]) { c.mean_kn[f] /= n[f]; c.mean_sigma[f] /= n[f]; c.mean_tau[f] /= n[f]; }
+  return c;
+}
+
+std::string describe_census(const BondCensus& c) {
+  std::ostringstream o;
+  o.precision(4);
+  o << "bond families:";
+  for (int f = 0; f < 3; ++f) {
+    if (!c.by_family[f]) continue;
+    o << (f ? "; " : " ") << c.by_family[f] << " " << grain_family_name(static_cast<GrainFamily>(f))
+      << " (mean k_n " << c.mean_kn[f] << " N/m^3, sigma " << c.mean_sigma[f] / 1e6 << " MPa, tau "
+      << c.mean_tau[f] / 1e6 << " MPa)";
+  }
+  o << "\nbonds by tissue pair:";
+  bool first = true;
+  for (int a = 0; a < 3; ++a)
+    for (int b = a; b < 3; ++b) {
+      if (!c.by_tissues[a][b]) continue;
+      o << (first ? " " : ", ") << tissue_name(static_cast<Tissue>(a)) << "-" << tissue_name(static_cast<Tissue>(b))
+        << " " << c.by_tissues[a][b];
+      first = false;
+    }
+  return o.str();
 }
 
 }  // namespace stem

@@ -5,13 +5,18 @@
 
 #include "sim/simulation.hpp"
 #include "stem/cks.hpp"
+#include "stem/grain.hpp"
 #include "stem/packing.hpp"
+#include "stem/tissue.hpp"
 
 namespace stem {
 
 // The two readings of the study's "bonded disk scale" (physics.md, "two cautions").
 enum class DiskReading { absolute_radius, scale_of_smaller_radius };
 
+// The xylem's bond values along the grain (L); across it they are grain.*.ratio x these, and a
+// bond at an angle to the axis takes Hankinson's formula (stem/grain.hpp). Other tissues take
+// factors on them (MaterialSpec::tissues).
 struct BondSpec {
   double kn = 0, ks = 0;            // N/m^3
   double sigma_max = 0, tau_max = 0;  // Pa
@@ -24,6 +29,8 @@ struct BondSpec {
   // x (r / reference_radius), strengths unchanged: a geometrically similar bonded lattice
   // then has the same elastic moduli and strengths (docs/parameters.md, "Finer packings").
   double reference_radius = 0;
+  GrainSpec grain;                  // across-grain ratios and Hankinson exponents (1 = isotropic)
+  std::uint64_t scatter_seed = 1;   // of the Weibull strength scatter (TissueSpec::weibull_shape)
   BondSpec scaled_to(double particle_radius) const;
   double disk_radius(double ri, double rj) const {
     return reading == DiskReading::absolute_radius ? disk : disk * std::min(ri, rj);
@@ -38,6 +45,9 @@ struct MaterialSpec {
   // "bulk": sphere density scaled so the spheres carry the stem's real mass;
   // "particle": spheres have the bulk density (the packing then weighs less than the stem).
   bool mass_from_bulk = true;
+  // The tissues: xylem is `stem` with the [bond] values; phloem and pith take their own
+  // material (or the xylem's) and factors on the xylem's bond values.
+  TissueSet tissues;
 };
 
 struct SpecimenInfo {
@@ -52,7 +62,17 @@ struct SpecimenInfo {
   // the bond parameters as built (after BondSpec::scaled_to)
   double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
   double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
+  int family_count[3] = {0, 0, 0};  // bonds along, oblique to and across the grain (GrainFamily)
 };
+
+// How many bonds of each family join each pair of tissues (for the run log and the tests).
+struct BondCensus {
+  int by_family[3] = {0, 0, 0};                // GrainFamily
+  int by_tissues[3][3] = {{0}};                // [lower tag][higher tag] (Tissue)
+  double mean_kn[3] = {0}, mean_sigma[3] = {0}, mean_tau[3] = {0};  // per family: N/m^3, Pa, Pa
+};
+BondCensus bond_census(const sim::Simulation& s);
+std::string describe_census(const BondCensus& c);
 
 // The affine estimate above for any bond set (V: the volume the bonds span, m^3).
 double affine_axial_modulus(const sim::BondModel& bonds, const sim::ParticleState& s, double volume);

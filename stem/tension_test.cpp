@@ -27,15 +27,20 @@ Transfer transfer_to_dogbone(const LabSetup& setup, const Packing& p) {
   CylinderSpec ref;  // the standard stem's packing
   if (given.reference_radius > 0) ref.particle_radius = given.reference_radius;
   ref.length = 20 * ref.layer_pitch;
+  // the reference is the xylem's lattice: the dog-bone is machined out of the wood (no bark,
+  // no pith), so its neck must carry the xylem's modulus, not the layered stem's
+  MaterialSpec xylem = setup.materials;
+  xylem.tissues = TissueSet{};
+  xylem.tissues.xylem = setup.materials.tissues.xylem;
   sim::Simulation s_ref;
-  const SpecimenInfo info_ref = build_cylinder_specimen(s_ref, ref, setup.materials, given);
+  const SpecimenInfo info_ref = build_cylinder_specimen(s_ref, ref, xylem, given);
   t.modulus_reference = info_ref.affine_axial_modulus;
   const double kL_ref = info_ref.bond_kn * ref.layer_pitch;  // k_n x the axial bond length
 
   BondSpec trial = given.scaled_to(p.sites.front().radius);
   trial.reference_radius = 0;  // already scaled
   sim::Simulation s_fine;
-  build_specimen(s_fine, p, 1.0, 0.0, setup.materials, trial);
+  build_specimen(s_fine, p, 1.0, 0.0, xylem, trial);
   const double h = p.layer_thickness, neck = setup.dogbone.neck_length;
   const double rn = 0.5 * setup.dogbone.neck_diameter;
   t.modulus_neck = affine_axial_modulus_in(s_fine.bond_model, s_fine.state, -0.5 * neck + h, 0.5 * neck - h,

@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -44,6 +44,22 @@ add_test(NAME cli.bad_value_in_parameter_file_names_that_file
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_parameter_value.toml: key 'bond.normal_stiffness'"
           ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameter_value.toml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The stem as wood: a bad grain ratio, Hankinson exponent or Weibull shape is one clear error naming
+# the file and the key, before any output exists.
+foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' = 1.5: out of range: must be > 0 and <= 1"
+                      "bad_hankinson_exponent|bond.hankinson_exponent.shear_strength' = 0: out of range: must be > 0"
+                      "bad_weibull_shape|tissue.phloem.weibull_shape' = -2: out of range: must be > 0")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 message)
+  set(out_dir ${PROJECT_BINARY_DIR}/test_out/${name})
+  add_test(NAME cli.${name}_is_one_clear_error
+    COMMAND sh -c "rm -rf '${out_dir}' && sh '${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh' \"${name}.toml: key '${message}\" \
+                   '${PROJECT_BINARY_DIR}/stemcut' validate --parameters '${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.toml' \
+                   --scenarios scenarios/tests/reduced --out '${out_dir}' && test ! -e '${out_dir}'"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 # stemcut doe: the study's Box-Behnken table through the command line, and its files.
 add_test(NAME cli.doe_fit_table3

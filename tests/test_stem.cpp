@@ -38,7 +38,13 @@ TEST_CASE("Stem packing: counts, bounds and tissues", "[stem]") {
 
 TEST_CASE("Stem bonds: count equals an independent brute-force count, every sphere bonded", "[stem]") {
   stem::LabSetup setup;
-  setup.bond = {1e13, 4e12, 2e8, 1.5e8, stem::DiskReading::absolute_radius, 0.5e-3, 1.6};
+  setup.bond = stem::BondSpec{};
+  setup.bond.kn = 1e13;
+  setup.bond.ks = 4e12;
+  setup.bond.sigma_max = 2e8;
+  setup.bond.tau_max = 1.5e8;
+  setup.bond.disk = 0.5e-3;
+  setup.bond.contact_radius_factor = 1.6;
   sim::Simulation s;
   const auto info = stem::build_cylinder_specimen(s, setup.geometry, setup.materials, setup.bond);
   int brute = 0;
