@@ -32,7 +32,7 @@ int cmd_wood(const WoodArgs& a) {
     << "[contact.stem_stem]          # table1 level 0\nrestitution = 0.40\nstatic_friction = 0.23\nrolling_friction = 0.34\n\n"
     << "[contact.stem_steel]\nrestitution = 0.46\nstatic_friction = 0.31\nrolling_friction = 0.25\n\n"
     << "[bond]                       # along the grain (L)\n"
-    << "normal_stiffness = \"" << fmt("%.4e", d.bond.kn) << " N/m^3\"   # E_L (affine) = " << fmt("%.4g", d.moduli.E_L / 1e9) << " GPa\n"
+    << "normal_stiffness = \"" << fmt("%.4e", d.bond.kn) << " N/m^3\"   # the relaxed lattice's E_L = " << fmt("%.4g", d.moduli.E_L / 1e9) << " GPa (a Timoshenko beam of it has the bending slope)\n"
     << "shear_stiffness = \"" << fmt("%.4e", d.bond.ks) << " N/m^3\"    # k_n / (2 (1 + nu))\n"
     << "normal_strength = \"" << fmt("%.4e", d.bond.sigma_max) << " Pa\"        # fibre bond at the bending peak moment\n"
     << "shear_strength = \"" << fmt("%.4e", d.bond.tau_max) << " Pa\"         # fibre bond at the shear test's stress "
@@ -43,7 +43,7 @@ int cmd_wood(const WoodArgs& a) {
     << "shear_stiffness_ratio = " << fmt("%.4g", g.ks.ratio) << "\n"
     << "normal_strength_ratio = " << fmt("%.4g", g.sigma.ratio) << "    # across bond at the splitting stress "
     << fmt("%.3g", d.splitting_stress / 1e6) << " MPa\n"
-    << "shear_strength_ratio = " << fmt("%.4g", g.tau.ratio) << "     # across bond at the shear test's stress\n"
+    << "shear_strength_ratio = " << fmt("%.4g", g.tau.ratio) << "     # across bond: LT shear or the disc's in-plane shear, at most 1\n"
     << "disk_radius_ratio = 1\n\n"
     << "[bond.hankinson_exponent]\n";
   for (const char* k : {"normal_stiffness", "shear_stiffness", "normal_strength", "shear_strength", "disk_radius"})

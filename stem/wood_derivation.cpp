@@ -1,5 +1,7 @@
 #include "stem/wood_derivation.hpp"
 
+#include "stem/virtual_lattice_test.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -27,10 +29,24 @@ void build(Lattice& L, const CylinderSpec& geo_in, const BondSpec& base, double 
   MaterialSpec m;  // one tissue: the xylem's lattice
   L.s = sim::Simulation{};
   build_cylinder_specimen(L.s, geo, m, b);
-  // the interior: one pitch clear of the end layers
-  L.x_lo = -0.5 * geo.length + geo.layer_pitch;
-  L.x_hi = 0.5 * geo.length - geo.layer_pitch;
+  // the interior: from the centre of the second layer to that of the last but one, so that the
+  // bonds counted span exactly x_hi - x_lo (17 pitches)
+  const double edge = 1.5 * geo.length / 20, tiny = 1e-9 * geo.layer_pitch;
+  L.x_lo = -0.5 * geo.length + edge - tiny;
+  L.x_hi = 0.5 * geo.length - edge + tiny;
   L.area = sim::kPi * 0.25 * geo.diameter * geo.diameter;
+}
+
+// k_T / k_L (in log, by bisection) that gives the affine E_T / E_L = `target`.
+double solve_ratio(Lattice& L, const CylinderSpec& geo, const BondSpec& base, double ks_over_kn, double n, double target) {
+  double lo = 1e-4, hi = 1.0;
+  for (int it = 0; it < 50; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    build(L, geo, base, ks_over_kn, mid, n);
+    const LatticeModuli m = affine_moduli(L.s.bond_model, L.s.state, L.x_lo, L.x_hi, L.area);
+    (m.E_T / m.E_L < target ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
 }
 
 }  // namespace
@@ -38,66 +54,74 @@ void build(Lattice& L, const CylinderSpec& geo_in, const BondSpec& base, double 
 WoodDerivation derive_wood(const CylinderSpec& geo, const BondSpec& base, const WoodTargets& t) {
   if (!(t.stiffness_ratio > 0 && t.stiffness_ratio < 1)) throw sim::UserError("E_T / E_L must be in (0, 1)");
   const double ks_over_kn = 1.0 / (2 * (1 + t.poisson));
-  // 1. k_T / k_L by bisection (in log) on the affine E_T / E_L
-  double lo = 1e-4, hi = 1.0;
   Lattice L;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = std::sqrt(lo * hi);
-    build(L, geo, base, ks_over_kn, mid, t.exponent);
-    const LatticeModuli m = affine_moduli(L.s.bond_model, L.s.state, L.x_lo, L.x_hi, L.area);
-    (m.E_T / m.E_L < t.stiffness_ratio ? lo : hi) = mid;
-  }
-  const double ratio = std::sqrt(lo * hi);
-  build(L, geo, base, ks_over_kn, ratio, t.exponent);
-  const LatticeModuli unit = affine_moduli(L.s.bond_model, L.s.state, L.x_lo, L.x_hi, L.area);
   WoodDerivation d;
   d.bond = base;
-  d.bond.kn = t.modulus / unit.E_L;  // 2. E_L = the bending modulus
-  d.bond.ks = ks_over_kn * d.bond.kn;
-  d.moduli = {t.modulus, unit.E_T * d.bond.kn, unit.G_LT * d.bond.kn};
-  // the levers of the most loaded bond of each family under each uniform strain
-  const auto& b = L.s.bond_model;
-  const auto& x = L.s.state.x;
-  for (int k = 0; k < b.size(); ++k) {
-    const sim::Vec3 dv = x[b.j[k]] - x[b.i[k]];
-    const double len = dv.norm();
-    const sim::Vec3 nv = dv / len;
-    const sim::Vec3 mid = 0.5 * (x[b.i[k]] + x[b.j[k]]);
-    const GrainFamily f = grain_family(b.grain_angle[k]);
-    if (f == GrainFamily::along) {
-      d.z_fibre = std::max(d.z_fibre, std::abs(mid.z()));
-      d.axial_length = std::max(d.axial_length, len);
-      // under gamma_xy = 1 the tangential stretch is len / 2 along y (and so for xz)
-      d.along_shear_lever = std::max(d.along_shear_lever, 0.5 * len);
-    } else if (f == GrainFamily::across) {
-      // stretch under a unit transverse strain (y or z): len n_y^2; k_n relative to k_L
-      const double ny2 = std::max(nv.y() * nv.y(), nv.z() * nv.z());
-      d.across_lever = std::max(d.across_lever, b.kn[k] * len * ny2);
-      // shear under gamma_xy = 1 (or xz): |eps n - (n.eps.n) n| len, with the bond's own k_s
-      for (int c : {1, 2}) {
-        Eigen::Matrix3d e = Eigen::Matrix3d::Zero();
-        e(0, c) = e(c, 0) = 0.5;
-        const sim::Vec3 en = e * nv;
-        const double tang = (en - nv.dot(en) * nv).norm();
-        d.across_shear_lever = std::max(d.across_shear_lever, b.ks[k] / ks_over_kn * len * tang);
-      }
-    }
+  d.bond.grain = GrainSpec{};
+  d.bond.grain.sigma.exponent = d.bond.grain.tau.exponent = d.bond.grain.disk.exponent = t.exponent;
+  // 1. k_T / k_L and k_L on the affine moduli, then corrected once by the virtual test's
+  //    relaxation (relaxed / affine) so that the relaxed lattice meets E_L and E_T / E_L
+  double affine_target = t.stiffness_ratio;
+  LatticeModuli unit;
+  double ratio = 1;
+  for (int pass = 0; pass < 2; ++pass) {
+    ratio = solve_ratio(L, geo, base, ks_over_kn, t.exponent, affine_target);
+    build(L, geo, base, ks_over_kn, ratio, t.exponent);
+    unit = affine_moduli(L.s.bond_model, L.s.state, L.x_lo, L.x_hi, L.area);
+    d.bond.kn = t.modulus / unit.E_L;
+    d.bond.ks = ks_over_kn * d.bond.kn;
+    d.bond.grain.kn = d.bond.grain.ks = {ratio, t.exponent};
+    d.virtual_test = virtual_lattice_test(geo, MaterialSpec{}, d.bond);
+    const LatticeModuli &a = d.virtual_test.affine, &r = d.virtual_test.relaxed;
+    d.relaxation = {r.E_L / a.E_L, r.E_T / a.E_T, r.G_LT / a.G_LT};
+    if (pass == 0) affine_target = t.stiffness_ratio * d.relaxation.E_L / d.relaxation.E_T;
   }
-  // 3. sigma_L: sigma = k_n kappa L (z + R_B) at M = F S / 4, kappa = M / (E J) (docs/parameters.md)
+  // k_L so that the relaxed lattice, as a Timoshenko beam, has the measured bending slope: the
+  // study's E comes from y = F S^3 / (48 E J), which lumps the shear deflection F S / (4 kappa G A)
+  // in; with E_L = e k_L and G_LT = g k_L (relaxed, per unit k_L),
+  //   S^3 / (48 E J) = S^3 / (48 E_L J) + S / (4 kappa G_LT A)  =>  k_L = E (1/e + c/g),
+  //   c = 12 J / (kappa A S^2), kappa = 6 (1 + nu) / (7 + 6 nu) for a circle (Cowper 1966).
+  const double kL_affine = d.bond.kn;
+  const double e = d.virtual_test.relaxed.E_L / kL_affine, g = d.virtual_test.relaxed.G_LT / kL_affine;
+  const double A = sim::kPi * t.diameter * t.diameter / 4, Jb = sim::kPi * std::pow(t.diameter, 4) / 64;
+  const double kappa = 6 * (1 + t.poisson) / (7 + 6 * t.poisson);
+  d.shear_correction = 12 * Jb / (kappa * A * t.span * t.span) * e / g;  // shear / bending deflection
+  d.bond.kn = t.modulus * (1 / e + 12 * Jb / (kappa * A * t.span * t.span) / g);
+  d.bond.ks = ks_over_kn * d.bond.kn;
+  const double f = d.bond.kn / kL_affine;  // the moduli are linear in k_L
+  d.moduli = {e * d.bond.kn, unit.E_T * d.bond.kn * d.relaxation.E_T, g * d.bond.kn};
+  d.measured = {d.virtual_test.relaxed.E_L * f, d.virtual_test.relaxed.E_T * f, d.virtual_test.relaxed.G_LT * f};
+  // The strengths, each a first break under its stress state in the relaxed lattice: the virtual
+  // test's largest bond stress per unit macroscopic stress (BondLoad) x the lab stress. Bond
+  // stresses are linear in k_L at a given macroscopic stress, so the last test's loads hold.
+  const VirtualLatticeResult& v = d.virtual_test;
+  constexpr int along = static_cast<int>(GrainFamily::along), across = static_cast<int>(GrainFamily::across);
+  // 3. sigma_L: sigma = k_n kappa L (z + R_B) at M = F S / 4, kappa = M / (E J) (docs/parameters.md),
+  //    the outermost fibre bond of the packing
   const double J = sim::kPi * std::pow(t.diameter, 4) / 64;
   d.bending_moment = t.bending_peak * t.span / 4;
   const double rb = base.disk_radius(geo.particle_radius, geo.particle_radius);
-  d.bond.sigma_max = d.bond.kn * d.axial_length * d.bending_moment * (d.z_fibre + rb) / (t.modulus * J);
-  // 4. sigma_T: the across bond's stress k_T L n_y^2 eps_T at eps_T = S_T / E_T
+  for (int k = 0; k < L.s.bond_model.size(); ++k) {
+    if (grain_family(L.s.bond_model.grain_angle[k]) != GrainFamily::along) continue;
+    const sim::Vec3& xi = L.s.state.x[L.s.bond_model.i[k]];
+    const sim::Vec3& xj = L.s.state.x[L.s.bond_model.j[k]];
+    d.z_fibre = std::max(d.z_fibre, std::abs(0.5 * (xi.z() + xj.z())));
+    d.axial_length = std::max(d.axial_length, (xj - xi).norm());
+  }
+  d.bond.sigma_max = d.bond.kn * d.axial_length * d.bending_moment * (d.z_fibre + rb) / (d.moduli.E_L * J);
+  // 4. sigma_T: the Brazilian splitting stress S_T = 2 F_c / (pi D L) in transverse tension
   d.splitting_stress = 2 * t.compression_peak / (sim::kPi * t.diameter * t.compression_length);
-  const double sigma_T = d.bond.kn * d.across_lever * d.splitting_stress / d.moduli.E_T;
-  // 5. tau_L, tau_T: k_s x the tangential stretch at gamma = tau_S / G_LT
+  const double sigma_T = d.splitting_stress * v.across.sigma[across];
+  // 5. tau_L: the fibre bonds at the shear test's stress tau_S = F_s / (2 pi D^2 / 4) (LT shear);
+  //    tau_T: the across bonds at tau_S too (LT shear loads them along the grain), and not before
+  //    the split in the cross-section: at the disc centre of the Brazilian test the in-plane
+  //    shear stress is 2 S_T (sigma = +S_T and -3 S_T), so the larger of the two.
   d.shear_stress = t.shear_peak / (2 * sim::kPi * t.diameter * t.diameter / 4);
-  const double gamma = d.shear_stress / d.moduli.G_LT;
-  d.bond.tau_max = d.bond.ks * d.along_shear_lever * gamma;
-  const double tau_T = d.bond.ks * d.across_shear_lever * gamma;
-  d.bond.grain = GrainSpec{};
-  d.bond.grain.kn = d.bond.grain.ks = {ratio, t.exponent};
+  d.bond.tau_max = d.shear_stress * v.shear_LT.tau[along];
+  d.tau_T_from_LT = d.shear_stress * v.shear_LT.tau[across];
+  d.tau_T_from_TT = 2 * d.splitting_stress * v.shear_TT.tau[across];
+  // capped at tau_L: the ratio's physical range is (0, 1] (app/lab_scenario.cpp, read_grain)
+  const double tau_T = std::min(d.bond.tau_max, std::max(d.tau_T_from_LT, d.tau_T_from_TT));
   d.bond.grain.sigma = {sigma_T / d.bond.sigma_max, t.exponent};
   d.bond.grain.tau = {tau_T / d.bond.tau_max, t.exponent};
   d.bond.grain.disk = {1.0, t.exponent};
@@ -110,15 +134,24 @@ std::string WoodDerivation::report() const {
   const auto& g = bond.grain;
   o << "stiffness: k_T / k_L = " << g.kn.ratio << " (both springs) gives E_T / E_L = " << moduli.E_T / moduli.E_L
     << "; k_n,L = " << bond.kn << " N/m^3, k_s,L = " << bond.ks << " N/m^3\n"
-    << "affine moduli: E_L " << moduli.E_L / 1e9 << " GPa, E_T " << moduli.E_T / 1e9 << " GPa, G_LT "
+    << "  (affine moduli corrected by the virtual test's relaxation: E_L x " << relaxation.E_L << ", E_T x "
+    << relaxation.E_T << ", G_LT x " << relaxation.G_LT << ")\n"
+    << "  (k_L for the bending slope of a Timoshenko beam: shear adds " << 100 * shear_correction
+    << " % to the bending deflection over the 80 mm span)\n"
+    << "lattice moduli: E_L " << moduli.E_L / 1e9 << " GPa, E_T " << moduli.E_T / 1e9 << " GPa, G_LT "
     << moduli.G_LT / 1e9 << " GPa\n"
+    << "virtual test of the derived lattice: E_L " << measured.E_L / 1e9 << " GPa, E_T " << measured.E_T / 1e9
+    << " GPa, G_LT " << measured.G_LT / 1e9 << " GPa\n"
     << "sigma_L = " << bond.sigma_max / 1e6 << " MPa: the fibre bond at z = " << z_fibre * 1e3
     << " mm (length " << axial_length * 1e3 << " mm) at M = " << bending_moment << " N m\n"
     << "sigma_T = " << g.sigma.ratio * bond.sigma_max / 1e6 << " MPa (ratio " << g.sigma.ratio
-    << "): the splitting stress " << splitting_stress / 1e6 << " MPa on the most stretched across bond\n"
-    << "tau_L = " << bond.tau_max / 1e6 << " MPa, tau_T = " << g.tau.ratio * bond.tau_max / 1e6 << " MPa (ratio "
-    << g.tau.ratio << "): the shear stress " << shear_stress / 1e6 << " MPa (two planes) at gamma = "
-    << shear_stress / moduli.G_LT << "\n"
+    << "): the splitting stress " << splitting_stress / 1e6 << " MPa x the most loaded across bond's "
+    << virtual_test.across.sigma[2] << " Pa/Pa\n"
+    << "tau_L = " << bond.tau_max / 1e6 << " MPa: the shear test's stress " << shear_stress / 1e6
+    << " MPa (two planes) x the most loaded fibre bond's " << virtual_test.shear_LT.tau[0] << " Pa/Pa\n"
+    << "tau_T = " << g.tau.ratio * bond.tau_max / 1e6 << " MPa (ratio " << g.tau.ratio << "): the larger of "
+    << tau_T_from_LT / 1e6 << " MPa (LT shear at " << shear_stress / 1e6 << " MPa) and " << tau_T_from_TT / 1e6
+    << " MPa (in-plane shear 2 S_T at the Brazilian disc's centre), at most tau_L\n"
     << "Hankinson exponent n = " << g.kn.exponent << " for every property; disk radius ratio 1";
   return o.str();
 }

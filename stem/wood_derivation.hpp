@@ -3,18 +3,23 @@
 // "The wood set"). On the standard stem packing, with affine lattice moduli (stem/lattice_moduli):
 //  - k_T / k_L (both springs) so that E_T / E_L is the chosen stiffness ratio (no transverse
 //    modulus is published: the centre of the Wood Handbook's hardwood range), and k_L so that
-//    E_L is the bending modulus; k_s / k_n = 1 / (2 (1 + nu)) along the grain, as before;
+//    the lattice as a Timoshenko beam has the measured bending slope (E_L a little above the
+//    apparent modulus); k_s / k_n = 1 / (2 (1 + nu)) along the grain, as before. The
+//    affine moduli are corrected by the relaxation a virtual test of the lattice measures;
 //  - sigma_L: the outermost fibre bond breaks at the measured bending peak moment (as before);
 //  - sigma_T: the most loaded across-grain bond breaks at the Brazilian splitting stress
-//    2 F_c / (pi D L) in uniform transverse tension;
-//  - tau_L and tau_T: under the cross-grain shear stress of the shear test, F_s / (2 pi D^2 / 4)
-//    (two shear planes), the most loaded along-grain and across-grain bonds reach their shear
-//    strengths. Each strength is a first-break criterion under the uniform (affine) strain.
+//    2 F_c / (pi D L) in transverse tension;
+//  - tau_L: under the shear test's stress F_s / (2 pi D^2 / 4) (two shear planes) the most
+//    loaded fibre bond reaches its shear strength; tau_T: the most loaded across bond neither at
+//    that LT shear nor at the in-plane shear of the Brazilian disc's centre (2 S_T), whichever
+//    asks more. Each is a first-break criterion on the bond stresses per unit macroscopic stress
+//    that the virtual test of the relaxed lattice measures (stem/virtual_lattice_test).
 #include <string>
 
 #include "stem/lattice_moduli.hpp"
 #include "stem/packing.hpp"
 #include "stem/specimen.hpp"
+#include "stem/virtual_lattice_test.hpp"
 
 namespace stem {
 
@@ -33,11 +38,16 @@ struct WoodTargets {
 
 struct WoodDerivation {
   BondSpec bond;                    // the derived set (L values, ratios, exponents)
-  LatticeModuli moduli;             // affine, with the derived set
+  LatticeModuli moduli;             // the relaxed lattice's, as the derivation predicts them
+  LatticeModuli relaxation;         // relaxed / affine of each modulus (the virtual test)
+  LatticeModuli measured;           // the virtual test of the derived set (scaled to the final k_L)
+  VirtualLatticeResult virtual_test;  // the last virtual test, at the affine k_L
   double splitting_stress = 0;      // Pa, 2 F_c / (pi D L)
   double shear_stress = 0;          // Pa, F_s / (2 pi D^2 / 4)
   double bending_moment = 0;        // N m, F S / 4
-  double z_fibre = 0, axial_length = 0, across_lever = 0, along_shear_lever = 0, across_shear_lever = 0;  // m
+  double z_fibre = 0, axial_length = 0;  // m, the outermost fibre bond
+  double tau_T_from_LT = 0, tau_T_from_TT = 0;  // Pa, the two requirements on tau_T
+  double shear_correction = 0;      // -, the shear deflection / the bending deflection at the span
   std::string report() const;       // the derivation, step by step, with units
 };
 

@@ -45,6 +45,13 @@ add_test(NAME cli.bad_value_in_parameter_file_names_that_file
           ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameter_value.toml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The isotropic lattice is unchanged by the wood code: its reduced compression curve, byte for byte,
+# against the one the code before the change wrote (tests/data/reference/README.md).
+set(ISO_OUT ${PROJECT_BINARY_DIR}/test_out/isotropic_compression)
+add_test(NAME regression.isotropic_compression_curve_is_unchanged
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/isotropic_compression.toml --threads 1 --out '${ISO_OUT}' >/dev/null && cmp '${ISO_OUT}/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve.csv'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The stem as wood: a bad grain ratio, Hankinson exponent or Weibull shape is one clear error naming
 # the file and the key, before any output exists.
 foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' = 1.5: out of range: must be > 0 and <= 1"

@@ -23,8 +23,14 @@ assert curve.shape[1] == len(cols) and curve.shape[0] > 10
 assert np.all(np.diff(curve[:, 0]) > 0), "time must increase"
 b = f["bond_breaks"][:]
 for k in ("step", "time", "bond", "id_i", "id_j", "x", "y", "z", "mode", "sigma", "tau", "dominant",
-          "tension_term", "bending_term", "shear_term", "twist_term", "side"):
+          "tension_term", "bending_term", "shear_term", "twist_term", "side", "grain_angle"):
     assert k in b.dtype.names, k
+# the grain angle of every bond, and the break rows carry their bond's
+ga = f["bonds/grain_angle"][:]
+assert ga.shape[0] == f["bonds/particle_ids"].shape[0]
+assert np.all((ga >= 0) & (ga <= np.pi / 2 + 1e-12))
+if len(b):
+    assert np.allclose(b["grain_angle"], ga[b["bond"]])
 n0 = f["bonds/particle_ids"].shape[0]
 intact_end = int(curve[-1, cols.index("intact_bonds")])
 snaps = sorted(f["snapshots"].keys())

@@ -220,3 +220,51 @@ TEST_CASE("Materials: a pair that can touch but has no coefficients is one clear
   s.model.material[j] = 1;
   CHECK_THROWS_WITH(s.prepare(), Catch::Contains("'xylem' and 'bark'") && Catch::Contains("no contact coefficients"));
 }
+
+#include "stem/lattice_moduli.hpp"
+#include "stem/virtual_lattice_test.hpp"
+#include "stem/wood_derivation.hpp"
+
+TEST_CASE("Lattice moduli: the affine E_L is the older axial estimate, and the isotropic lattice relaxes < 5 % below it",
+          "[grain][lattice]") {
+  stem::BondSpec iso;  // docs/parameters.md's isotropic derived set
+  iso.kn = 9.233e12;
+  iso.ks = 3.298e12;
+  iso.sigma_max = 1.506e8;
+  iso.tau_max = 1.145e8;
+  iso.disk = 0.5e-3;
+  stem::CylinderSpec geo;
+  geo.length = 20 * geo.layer_pitch;
+  sim::Simulation s;
+  stem::build_cylinder_specimen(s, geo, stem::MaterialSpec{}, iso);
+  const double area = sim::kPi * 9e-6, lo = -0.5 * geo.length, hi = 0.5 * geo.length;
+  const auto m = stem::affine_moduli(s.bond_model, s.state, lo, hi, area);
+  CHECK(m.E_L == Approx(stem::affine_axial_modulus_in(s.bond_model, s.state, lo, hi, area)).epsilon(1e-12));
+  const auto v = stem::virtual_lattice_test(geo, stem::MaterialSpec{}, iso);
+  CHECK(v.residual_speed < 1e-9);  // at rest
+  CHECK(v.relaxed.E_L < v.affine.E_L);  // the affine estimate is an upper bound
+  CHECK(v.relaxed.E_L > 0.95 * v.affine.E_L);
+  CHECK(v.relaxed.E_T < v.affine.E_T);
+  CHECK(v.relaxed.G_LT < v.affine.G_LT);
+}
+
+TEST_CASE("Wood derivation: the virtual test of the derived lattice meets E_L and E_T within 5 %", "[grain][lattice]") {
+  stem::BondSpec base;
+  base.disk = 0.5e-3;
+  const stem::WoodTargets t;  // E_L 6.46 GPa, E_T / E_L 0.1
+  const auto d = stem::derive_wood(stem::CylinderSpec{}, base, t);
+  INFO(d.report());
+  CHECK(d.measured.E_L == Approx(d.moduli.E_L).epsilon(0.05));
+  CHECK(d.measured.E_T == Approx(d.moduli.E_T).epsilon(0.05));
+  CHECK(d.moduli.E_T == Approx(t.stiffness_ratio * d.moduli.E_L).epsilon(0.05));  // the chosen ratio
+  CHECK(d.moduli.E_L > t.modulus);  // above the apparent bending modulus, by the shear deflection
+  CHECK(d.moduli.E_L < 1.15 * t.modulus);
+  // the along values and the ratios are in their physical ranges
+  CHECK(d.bond.grain.kn.ratio > 0);
+  CHECK(d.bond.grain.kn.ratio <= 1);
+  CHECK(d.bond.grain.sigma.ratio <= 1);
+  CHECK(d.bond.grain.tau.ratio <= 1);
+  // the fibre bond's strength follows the bending formula of docs/parameters.md with the new k_L
+  const double J = sim::kPi * std::pow(6e-3, 4) / 64, M = 115.67 * 0.08 / 4;
+  CHECK(d.bond.sigma_max == Approx(d.bond.kn * 1.0204e-3 * M * (2.341e-3 + 0.5e-3) / (d.moduli.E_L * J)).epsilon(0.002));
+}
