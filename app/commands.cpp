@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "stem/lab_registry.hpp"
 #include "machine/bench_parts.hpp"
 #include "machine/cutter_mesh.hpp"
 
@@ -71,27 +72,7 @@ double reference_slope(const stem::LabSetup& s) {
 std::string describe_rig(const stem::LabSetup& s) {
   std::ostringstream d;
   d.precision(4);
-  switch (s.kind) {
-    case stem::LabTest::bending:
-      d << "three-point bending, span " << s.bending.span * 1e3 << " mm, indenter " << s.bending.indenter_diameter * 1e3
-        << " mm";
-      break;
-    case stem::LabTest::compression:
-      d << "radial compression between flat plates, segment " << s.geometry.length * 1e3 << " mm x "
-        << s.geometry.diameter * 1e3 << " mm";
-      break;
-    case stem::LabTest::tension:
-      d << "axial tension of a dog-bone, neck " << s.dogbone.neck_diameter * 1e3 << " mm x "
-        << s.dogbone.neck_length * 1e3 << " mm, fillet radius " << s.dogbone.fillet_radius * 1e3 << " mm, shoulders "
-        << s.dogbone.shoulder_diameter * 1e3 << " mm, " << s.dogbone.neck_rings << " rings across the neck radius";
-      break;
-    case stem::LabTest::shear:
-      d << "shear fracture, blade " << s.shear.blade_thickness * 1e3 << " mm thick, clearance "
-        << s.shear.clearance * 1e3 << " mm, stem " << s.geometry.length * 1e3 << " mm x " << s.geometry.diameter * 1e3
-        << " mm";
-      break;
-  }
-  d << ", speed " << s.test.speed << " m/s";
+  d << stem::lab_test_info(s.kind).describe(s) << ", speed " << s.test.speed << " m/s";
   return d.str();
 }
 

@@ -22,6 +22,7 @@
 #include "calibration/job_queue.hpp"
 #include "calibration/joint_fit.hpp"
 #include "calibration/response_surface.hpp"
+#include "stem/lab_registry.hpp"
 
 namespace app {
 
@@ -30,11 +31,16 @@ namespace {
 namespace fs = std::filesystem;
 using namespace calibration;
 
-// The four tests as validate names them, and their short labels.
-const std::vector<std::pair<std::string, std::string>> kTests = {{"three_point_bending", "bending"},
-                                                                  {"radial_compression", "compression"},
-                                                                  {"axial_tension", "tension"},
-                                                                  {"shear_fracture", "shear"}};
+// The lab tests as validate names them, and their short labels (stem/lab_registry.cpp).
+const std::vector<std::pair<std::string, std::string>>& lab_test_labels() {
+  static const auto v = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& t : stem::lab_tests()) out.emplace_back(t.name, t.label);
+    return out;
+  }();
+  return v;
+}
+
 
 struct Settings {
   std::string file, dir, factors_file, base, scenarios, reference, study_targets, bending_route;
@@ -152,7 +158,7 @@ int cmd_joint(const BatchArgs& a) {
   S.jobs = a.jobs > 0 ? a.jobs : r.integer("joint.jobs", 2, 1, 256);
   S.threads_per_run = r.integer("joint.threads_per_run", 1, 1, 256);
   std::vector<Response> resp;
-  for (const auto& [test, label] : kTests)
+  for (const auto& [test, label] : lab_test_labels())
     for (const char* q : {"peak", "slope"}) resp.push_back({test, label, q, {}, 0});
   for (const auto& re : resp)
     S.weight[re.name()] = r.number("weights." + re.label + "_" + re.quantity,
@@ -243,7 +249,7 @@ int cmd_joint(const BatchArgs& a) {
     Iteration iter;
     iter.fitted = training.size();
     iter.routes.push_back({"joint", "", {}, {}});
-    for (const auto& [test, label] : kTests) iter.routes.push_back({"without_" + label, label, {}, {}});
+    for (const auto& [test, label] : lab_test_labels()) iter.routes.push_back({"without_" + label, label, {}, {}});
     const std::string prefix = it == 1 ? "routes/" : "routes/iteration" + std::to_string(it) + "/";
     std::vector<Point> verify;
     for (auto& ro : iter.routes) {
@@ -401,7 +407,7 @@ int cmd_joint(const BatchArgs& a) {
   std::vector<const Point*> all;
   for (const auto& p : design) all.push_back(&p);
   for (const auto& p : checked) all.push_back(&p);
-  for (const auto& [test, label] : kTests) {
+  for (const auto& [test, label] : lab_test_labels()) {
     if (label == "bending") continue;
     double lo = 1e300, hi = -1e300, phys = 0;
     for (const Point* p : all) {
@@ -426,7 +432,7 @@ int cmd_joint(const BatchArgs& a) {
     const auto& b = p->result.at("three_point_bending");
     double e = 0;
     bool ok = b.fractured;
-    for (const auto& [test, label] : kTests) {
+    for (const auto& [test, label] : lab_test_labels()) {
       if (label == "bending") continue;
       const auto& t = p->result.at(test);
       ok = ok && t.fractured;

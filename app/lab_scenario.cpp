@@ -6,6 +6,7 @@
 
 #include "sim/mesh_io.hpp"
 #include "stem/cks.hpp"
+#include "stem/lab_registry.hpp"
 
 namespace app {
 
@@ -183,17 +184,14 @@ static void read_shear(ScenarioReader& r, stem::LabSetup& s) {
     r.fail("test.block_length", "", "the slot and the two support blocks must fit on the stem (stem.length)");
 }
 
-// The physical reference of each test: scenarios/reference/ (table7, targets.csv).
-static const char* const kTests[] = {"three_point_bending", "radial_compression", "axial_tension", "shear_fracture"};
-
 stem::LabSetup read_lab_setup(ScenarioReader& r) {
   stem::LabSetup s;
-  const std::string test = r.choice("run.test", std::nullopt, {kTests[0], kTests[1], kTests[2], kTests[3]});
-  s.kind = test == kTests[0] ? stem::LabTest::bending
-         : test == kTests[1] ? stem::LabTest::compression
-         : test == kTests[2] ? stem::LabTest::tension : stem::LabTest::shear;
+  std::vector<std::string> names;
+  for (const auto& t : stem::lab_tests()) names.push_back(t.name);
+  const stem::LabTestInfo& info = *stem::find_lab_test(r.choice("run.test", std::nullopt, names));
+  s.kind = info.kind;
   r.string("run.name", std::string("run"));
-  if (s.kind == stem::LabTest::tension) read_dogbone(r, s.dogbone);
+  if (info.dogbone) read_dogbone(r, s.dogbone);
   else read_stem_geometry(r, s.geometry);
   read_materials(r, s.materials);
   read_bond(r, s.bond);
@@ -202,6 +200,7 @@ stem::LabSetup read_lab_setup(ScenarioReader& r) {
                                        Range::positive());
   read_solver(r, s.solver);
   read_loading(r, s.test);
+  // each test's own keys: the one place besides stem/lab_registry.cpp that names the tests
   switch (s.kind) {
     case stem::LabTest::bending: read_bending(r, s); break;
     case stem::LabTest::shear: read_shear(r, s); break;

@@ -7,12 +7,13 @@
 
 #include "calibration/csv.hpp"
 #include "sim/types.hpp"
+#include "stem/lab_registry.hpp"
 
 namespace app {
 
 using calibration::split_csv;
 
-std::vector<PhysicalSpecimen> read_table7(const std::string& path) {
+std::map<std::string, std::vector<PhysicalPoint>> read_table7(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw sim::UserError(path + ": cannot open the table of physical specimens");
   std::string line;
@@ -23,34 +24,33 @@ std::vector<PhysicalSpecimen> read_table7(const std::string& path) {
       if (head[k] == name) return k;
     throw sim::UserError(path + ": column '" + name + "' missing");
   };
-  const size_t c_no = col("specimen"), c_sd = col("shear_diameter_mm"), c_sf = col("shear_force_N"),
-               c_td = col("tension_neck_diameter_mm"), c_tl = col("tension_length_mm"), c_tf = col("tension_force_N"),
-               c_cd = col("compression_diameter_mm"), c_cf = col("compression_force_N");
-  std::vector<PhysicalSpecimen> rows;
-  int line_no = 1;
+  const size_t c_no = col("specimen");
+  struct Columns { std::string test; size_t d, f, l; bool has_length; };
+  std::vector<Columns> cols;
+  for (const auto& t : stem::lab_tests()) {
+    if (!*t.table7_force) continue;
+    const bool has_length = *t.table7_length;
+    cols.push_back({t.name, col(t.table7_diameter), col(t.table7_force), has_length ? col(t.table7_length) : 0, has_length});
+  }
+  std::map<std::string, std::vector<PhysicalPoint>> rows;
+  int line_no = 1, numbered = 0;
   while (std::getline(f, line)) {
     ++line_no;
     const auto c = split_csv(line);
     if (c.empty() || c[c_no].empty() || !std::isdigit(static_cast<unsigned char>(c[c_no][0]))) continue;  // e.g. the EDEM row
     try {
-      PhysicalSpecimen p;
-      p.number = std::stoi(c.at(c_no));
-      p.shear_diameter = std::stod(c.at(c_sd)) * 1e-3;
-      p.shear_force = std::stod(c.at(c_sf));
-      p.tension_neck_diameter = std::stod(c.at(c_td)) * 1e-3;
-      p.tension_length = std::stod(c.at(c_tl)) * 1e-3;
-      p.tension_force = std::stod(c.at(c_tf));
-      p.compression_diameter = std::stod(c.at(c_cd)) * 1e-3;
-      p.compression_force = std::stod(c.at(c_cf));
-      rows.push_back(p);
+      const int number = std::stoi(c.at(c_no));
+      for (const auto& k : cols)
+        rows[k.test].push_back({number, std::stod(c.at(k.d)) * 1e-3, std::stod(c.at(k.f)),
+                                k.has_length ? std::stod(c.at(k.l)) * 1e-3 : 0.0});
+      ++numbered;
     } catch (const std::exception&) {
       throw sim::UserError(path + ":" + std::to_string(line_no) + ": not a row of numbers");
     }
   }
-  if (rows.empty()) throw sim::UserError(path + ": no numbered specimen rows");
+  if (numbered == 0) throw sim::UserError(path + ": no numbered specimen rows");
   return rows;
 }
-
 Stats stats(const std::vector<double>& v) {
   Stats s;
   s.n = static_cast<int>(v.size());

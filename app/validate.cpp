@@ -11,8 +11,10 @@
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"
 #include "app/lab_run.hpp"
+#include "stem/lab_registry.hpp"
 #include "app/lab_scenario.hpp"
 #include "app/physical_tests.hpp"
+#include "stem/lab_registry.hpp"
 
 namespace app {
 
@@ -37,21 +39,6 @@ struct TestRow {
   std::vector<SpecimenRun> specimens;
 };
 
-// The physical peaks of one test over table7's specimens, each one's governing diameter and,
-// for tension, its length.
-struct PhysicalPoint {
-  double diameter, force, length;  // m, N, m (0 = not given)
-};
-std::vector<PhysicalPoint> table7_column(stem::LabTest t, const std::vector<PhysicalSpecimen>& rows) {
-  std::vector<PhysicalPoint> v;
-  for (const auto& r : rows) {
-    if (t == stem::LabTest::compression) v.push_back({r.compression_diameter, r.compression_force, 0});
-    if (t == stem::LabTest::tension) v.push_back({r.tension_neck_diameter, r.tension_force, r.tension_length});
-    if (t == stem::LabTest::shear) v.push_back({r.shear_diameter, r.shear_force, 0});
-  }
-  return v;
-}
-
 // table7's tension lengths (about 100 mm) are read as the specimens' overall lengths; the
 // model's neck length is scaled by length / this (docs/validation.md).
 constexpr double kNominalTensionLength = 100e-3;  // m
@@ -73,7 +60,8 @@ std::string signed_pct(double v) {
 
 int cmd_validate(const ValidateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<std::string> files = {"bending.toml", "compression.toml", "tension.toml", "shear.toml"};
+  std::vector<std::string> files;
+  for (const auto& t : stem::lab_tests()) files.push_back(std::string(t.label) + ".toml");
   const auto rows7 = read_table7(a.reference.empty() ? a.scenarios + "/reference/table7_physical_tests.csv" : a.reference);
   std::vector<TestRow> tests;
   // Read and check every scenario before the first run: a typo must not cost minutes.
@@ -87,7 +75,8 @@ int cmd_validate(const ValidateArgs& a) {
     r.check_all_used();
     t.text = r.text();
     if (a.threads > 0) t.setup.solver.threads = a.threads;
-    const auto col = table7_column(t.setup.kind, rows7);
+    const auto it7 = rows7.find(stem::lab_test_name(t.setup.kind));
+    const std::vector<PhysicalPoint> col = it7 == rows7.end() ? std::vector<PhysicalPoint>{} : it7->second;
     if (col.empty()) {
       t.physical = {t.setup.reference_peak, t.setup.reference_peak_sd, 0};  // bending: the paper's mean only
     } else {
@@ -108,13 +97,17 @@ int cmd_validate(const ValidateArgs& a) {
     print_lab(t.setup, t.nominal, a.out + "/" + t.name + "/nominal");
     if (t.nominal.interrupted) return 130;
     if (!a.per_specimen) continue;
-    for (const auto& phys : table7_column(t.setup.kind, rows7)) {
+    const auto it7 = rows7.find(stem::lab_test_name(t.setup.kind));
+    if (it7 == rows7.end()) continue;
+    for (const auto& phys : it7->second) {
       const double d = phys.diameter;
       SpecimenRun sr;
       sr.number = static_cast<int>(t.specimens.size()) + 1;
       sr.diameter = d;
       sr.physical = phys.force;
       stem::LabSetup s = t.setup;
+      // each specimen is another piece of wood: its own draw of the strength scatter
+      s.bond.scatter_seed = t.setup.bond.scatter_seed + static_cast<std::uint64_t>(sr.number);
       if (s.kind == stem::LabTest::tension) {
         // The whole dog-bone scales with its neck (fillet, shoulders, grips; the lattice pitch
         // follows the neck by construction): the lattice is exactly similar, so its steps at

@@ -1,5 +1,7 @@
 #include "stem/bending_test.hpp"
 
+#include <sstream>
+
 #include <cmath>
 
 #include "stem/fixtures.hpp"
@@ -41,6 +43,14 @@ LabRig build_bending_rig(const LabSetup& setup) {
   rig.load_wall = s.add_wall(ind);
   rig.time_step = s.prepare();
   return rig;
+}
+
+std::string describe_bending_rig(const LabSetup& s) {
+  std::ostringstream d;
+  d.precision(4);
+  d << "three-point bending, span " << s.bending.span * 1e3 << " mm, indenter " << s.bending.indenter_diameter * 1e3
+    << " mm";
+  return d.str();
 }
 
 }  // namespace stem

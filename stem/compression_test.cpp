@@ -1,5 +1,7 @@
 #include "stem/compression_test.hpp"
 
+#include <sstream>
+
 #include "stem/fixtures.hpp"
 
 namespace stem {
@@ -14,6 +16,14 @@ LabRig build_compression_rig(const LabSetup& setup) {
   rig.load_wall = s.add_wall(top);
   rig.time_step = s.prepare();
   return rig;
+}
+
+std::string describe_compression_rig(const LabSetup& s) {
+  std::ostringstream d;
+  d.precision(4);
+  d << "radial compression between flat plates, segment " << s.geometry.length * 1e3 << " mm x "
+    << s.geometry.diameter * 1e3 << " mm";
+  return d.str();
 }
 
 }  // namespace stem

@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // Radial compression (physics.md, "The five physical tests"): a 20 mm segment lying on a flat
 // steel plate, a second plate driven down onto it. The upper plate is the load cell.
 #include "stem/lab_test.hpp"
@@ -6,5 +7,6 @@
 namespace stem {
 
 LabRig build_compression_rig(const LabSetup& setup);
+std::string describe_compression_rig(const LabSetup& s);  // the rig in words (stem/lab_registry.hpp)
 
 }  // namespace stem

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/h5_output.hpp"
+#include "stem/lab_registry.hpp"
 #include "stem/bending_test.hpp"
 #include "stem/compression_test.hpp"
 #include "stem/shear_test.hpp"
@@ -15,15 +16,7 @@
 
 namespace stem {
 
-const char* lab_test_name(LabTest t) {
-  switch (t) {
-    case LabTest::bending: return "three_point_bending";
-    case LabTest::compression: return "radial_compression";
-    case LabTest::tension: return "axial_tension";
-    case LabTest::shear: return "shear_fracture";
-  }
-  return "?";
-}
+const char* lab_test_name(LabTest t) { return lab_test_info(t).name; }
 
 double LabRig::displacement() const {
   const sim::Vec3 d = load_wall >= 0 ? sim->walls[load_wall].displacement : sim->clamps[load_clamp].displacement;
@@ -66,13 +59,7 @@ sim::PrescribedMotion crosshead_motion(const LabSetup& setup, const sim::Vec3& d
 LabRig build_rig(const LabSetup& setup) {
   if (!(setup.test.speed > 0)) throw sim::UserError("test speed must be positive");
   if (!(setup.test.max_displacement > 0)) throw sim::UserError("test max_displacement must be positive");
-  switch (setup.kind) {
-    case LabTest::bending: return build_bending_rig(setup);
-    case LabTest::compression: return build_compression_rig(setup);
-    case LabTest::tension: return build_tension_rig(setup);
-    case LabTest::shear: return build_shear_rig(setup);
-  }
-  throw sim::UserError("unknown lab test");
+  return lab_test_info(setup.kind).build(setup);
 }
 
 LabResult run_lab(const LabSetup& setup, const RunOptions& opt) {

@@ -1,5 +1,7 @@
 #include "stem/shear_test.hpp"
 
+#include <sstream>
+
 #include "stem/fixtures.hpp"
 
 namespace stem {
@@ -29,6 +31,15 @@ LabRig build_shear_rig(const LabSetup& setup) {
   rig.load_wall = s.add_wall(blade);
   rig.time_step = s.prepare();
   return rig;
+}
+
+std::string describe_shear_rig(const LabSetup& s) {
+  std::ostringstream d;
+  d.precision(4);
+  d << "shear fracture, blade " << s.shear.blade_thickness * 1e3 << " mm thick, clearance "
+    << s.shear.clearance * 1e3 << " mm, stem " << s.geometry.length * 1e3 << " mm x " << s.geometry.diameter * 1e3
+    << " mm";
+  return d.str();
 }
 
 }  // namespace stem

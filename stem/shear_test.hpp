@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // Shear fracture (physics.md, "The five physical tests"): the 100 mm stem lies across two
 // steel support blocks with a slot between them; a hold-down block sits on the stem above
 // each support (the stem is held on both sides of the blade's path); a flat-edged steel blade
@@ -9,5 +10,6 @@
 namespace stem {
 
 LabRig build_shear_rig(const LabSetup& setup);
+std::string describe_shear_rig(const LabSetup& s);  // the rig in words (stem/lab_registry.hpp)
 
 }  // namespace stem

@@ -1,5 +1,7 @@
 #include "stem/tension_test.hpp"
 
+#include <sstream>
+
 #include <cmath>
 
 namespace stem {
@@ -91,6 +93,15 @@ LabRig build_tension_rig(const LabSetup& setup) {
   rig.load_clamp = s.add_clamp(right);
   rig.time_step = s.prepare();
   return rig;
+}
+
+std::string describe_tension_rig(const LabSetup& s) {
+  std::ostringstream d;
+  d.precision(4);
+  d << "axial tension of a dog-bone, neck " << s.dogbone.neck_diameter * 1e3 << " mm x "
+    << s.dogbone.neck_length * 1e3 << " mm, fillet radius " << s.dogbone.fillet_radius * 1e3 << " mm, shoulders "
+    << s.dogbone.shoulder_diameter * 1e3 << " mm, " << s.dogbone.neck_rings << " rings across the neck radius";
+  return d.str();
 }
 
 }  // namespace stem

@@ -64,7 +64,7 @@ foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' 
   add_test(NAME cli.${name}_is_one_clear_error
     COMMAND sh -c "rm -rf '${out_dir}' && sh '${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh' \"${name}.toml: key '${message}\" \
                    '${PROJECT_BINARY_DIR}/stemcut' validate --parameters '${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.toml' \
-                   --scenarios scenarios/tests/reduced --out '${out_dir}' && test ! -e '${out_dir}'"
+                   --scenarios scenarios/tests/reduced --reference scenarios/reference/table7_physical_tests.csv --out '${out_dir}' && test ! -e '${out_dir}'"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 

@@ -25,7 +25,10 @@ TEST_CASE("Momentum balance: internal forces cancel, before and after bonds brea
     return p;
   };
   const sim::Vec3 p0 = momentum();
-  sim::Vec3 impulse = sim::Vec3::Zero();
+  // Velocity Verlet kicks each step with the mean of the last step's force and this one's, so
+  // the impulse that moves the momentum is the trapezoid sum of the external force.
+  sim::Vec3 impulse = sim::Vec3::Zero(), external_before = sim::Vec3::Zero();
+  for (const auto& f : s.state.f) external_before += f;  // the forces the first half kick uses
   double worst_force_gap = 0, peak = 0;
   int max_contacts = 0;
   for (int k = 0; k < 60000 && s.total_breaks < 60; ++k) {
@@ -33,7 +36,8 @@ TEST_CASE("Momentum balance: internal forces cancel, before and after bonds brea
     sim::Vec3 external = mass * s.settings.gravity, total = sim::Vec3::Zero();
     for (const auto& w : s.walls) external -= w.force;
     for (const auto& f : s.state.f) total += f;
-    impulse += external * s.dt;
+    impulse += 0.5 * s.dt * (external_before + external);
+    external_before = external;
     peak = std::max(peak, s.walls[rig.load_wall].force.z());
     worst_force_gap = std::max(worst_force_gap, (total - external).norm());
     max_contacts = std::max(max_contacts, s.contact_count());

@@ -78,7 +78,11 @@ TEST_CASE("A reduced bending run fractures", "[stem][bending]") {
 }
 
 TEST_CASE("Bending with a mesh indenter (FCL) gives the analytic rod's curve", "[stem][bending][mesh]") {
+  // On the isotropic lattice: this checks the mesh contact path against the analytic one. (On
+  // the wood set, whose cross-section is ten times softer, the indenter's local shape matters:
+  // the 71-facet rod gave a 17 % lower peak and a 21 % higher slope; docs/stem.md.)
   app::ScenarioReader r("scenarios/tests/reduced/bending.toml");
+  r.overlay("scenarios/parameters/isotropic.toml", {"bond", "contact", "material", "tissue"});
   auto setup = app::read_lab_setup(r);
   stem::RunOptions opt;
   const auto rod = stem::run_lab(setup, opt);
