@@ -20,14 +20,18 @@ const std::map<std::string, std::string>& factor_keys() {
       {"x5", "contact.stem_stem.static_friction"},   {"x6", "contact.stem_stem.rolling_friction"},
       {"kn", "bond.normal_stiffness"},               {"ks", "bond.shear_stiffness"},
       {"sigma_max", "bond.normal_strength"},         {"tau_max", "bond.shear_strength"},
-      {"Rb", "bond.disk_radius"}};
+      {"Rb", "bond.disk_radius"},
+      // the stem as wood: the across-grain ratios (docs/scenario.md, "[bond.across_grain]")
+      {"kn_T", "bond.across_grain.normal_stiffness_ratio"}, {"ks_T", "bond.across_grain.shear_stiffness_ratio"},
+      {"sigma_T", "bond.across_grain.normal_strength_ratio"}, {"tau_T", "bond.across_grain.shear_strength_ratio"},
+      {"Rb_T", "bond.across_grain.disk_radius_ratio"}};
   return keys;
 }
 
 void check_factor_symbol(const std::string& table, const std::string& symbol) {
   if (!factor_keys().count(symbol))
     throw sim::UserError(table + ": factor '" + symbol +
-                         "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb)");
+                         "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb, kn_T, ks_T, sigma_T, tau_T, Rb_T)");
 }
 
 void set_path(toml::table& t, const std::string& dotted, double v) {

@@ -296,8 +296,9 @@ int cmd_compare(const BatchArgs& a) {
       with_two += c.sharp_drops >= 2;
     }
   md << "- Two sharp drops in the cutting force (hard xylem, then soft phloem): **" << (with_two > 0 ? "in some runs" : "no")
-     << "**. " << with_two << " of " << ok_runs << " runs show two or more. Our stem is one tissue throughout "
-     << "(docs/stem.md), so a second drop would have to come from something else.\n";
+     << "**. " << with_two << " of " << ok_runs << " runs show two or more. The default stem's phloem has the xylem's values (no phloem data "
+     << "is published; [tissue.phloem] sets its own, docs/stem.md), so a second drop would have to come from "
+     << "something else.\n";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   md << "\nWall time of this invocation: " << fmt("%.1f", wall) << " s (runs already complete are not redone).\n";
   std::ofstream(dir + "/compare.md") << md.str();

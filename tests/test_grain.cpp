@@ -268,3 +268,23 @@ TEST_CASE("Wood derivation: the virtual test of the derived lattice meets E_L an
   const double J = sim::kPi * std::pow(6e-3, 4) / 64, M = 115.67 * 0.08 / 4;
   CHECK(d.bond.sigma_max == Approx(d.bond.kn * 1.0204e-3 * M * (2.341e-3 + 0.5e-3) / (d.moduli.E_L * J)).epsilon(0.002));
 }
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/calibration_runs.hpp"
+#include "app/lab_scenario.hpp"
+
+TEST_CASE("Calibration factors: the across-grain ratios are factors a calibration can set", "[grain][input]") {
+  for (const char* sym : {"kn_T", "ks_T", "sigma_T", "tau_T", "Rb_T"}) CHECK_NOTHROW(app::check_factor_symbol("t", sym));
+  CHECK_THROWS_WITH(app::check_factor_symbol("factors.csv", "sigma_X"), Catch::Contains("factors.csv: factor 'sigma_X'"));
+  // a parameter file made from the wood set with sigma_T set, read back as a scenario overlay
+  const std::string out = (std::filesystem::temp_directory_path() / "stemcut_test_sigma_T.toml").string();
+  app::write_parameter_file(out, "scenarios/parameters/wood.toml", {{"sigma_T", 0.03}}, "# test\n");
+  app::ScenarioReader r("scenarios/tests/reduced/compression.toml");
+  r.overlay(out, {"bond", "contact", "material", "tissue"});
+  const auto setup = app::read_lab_setup(r);
+  CHECK(setup.bond.grain.sigma.ratio == 0.03);
+  CHECK(setup.bond.grain.kn.ratio == Approx(0.04618));  // the rest from the wood set
+  std::filesystem::remove(out);
+}
