@@ -43,6 +43,7 @@ struct ValidateArgs {
   bool per_specimen = false;
   bool plots = true;
   int threads = 0;
+  std::vector<std::string> only;     // test labels to run (default: all; stem/lab_registry.cpp)
 };
 struct DoeFitArgs {
   std::string table, response, model = "quadratic", out;

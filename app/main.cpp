@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   c_val->add_option("--reference", val.reference, "physical specimens (default: <scenarios>/reference/table7_physical_tests.csv)");
   c_val->add_option("--threads", val.threads, "threads per run (default: the scenario's, else all cores)");
   c_val->add_flag("!--no-plots", val.plots, "skip the PNG plots (python3-matplotlib)");
+  c_val->add_option("--only", val.only, "run only these tests: bending, compression, tension, shear (default: all)");
   // calibrate, joint and sweep share their options (app::BatchArgs)
   auto batch = [&cli](const char* name, const char* help, app::BatchArgs& args, const char* example,
                       const char* runs) {

@@ -1,5 +1,6 @@
 // stemcut validate: the four lab tests with one parameter set, against the physical specimens
 // (docs/validation.md).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,8 +61,16 @@ std::string signed_pct(double v) {
 
 int cmd_validate(const ValidateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> files;
-  for (const auto& t : stem::lab_tests()) files.push_back(std::string(t.label) + ".toml");
+  std::vector<std::string> files, labels;
+  for (const auto& t : stem::lab_tests()) labels.push_back(t.label);
+  for (const auto& o : a.only)
+    if (std::find(labels.begin(), labels.end(), o) == labels.end()) {
+      std::string list;
+      for (const auto& l : labels) list += (list.empty() ? "" : ", ") + l;
+      throw sim::UserError("validate --only: '" + o + "' is not a lab test (" + list + ")");
+    }
+  for (const auto& l : labels)
+    if (a.only.empty() || std::find(a.only.begin(), a.only.end(), l) != a.only.end()) files.push_back(l + ".toml");
   const auto rows7 = read_table7(a.reference.empty() ? a.scenarios + "/reference/table7_physical_tests.csv" : a.reference);
   std::vector<TestRow> tests;
   // Read and check every scenario before the first run: a typo must not cost minutes.

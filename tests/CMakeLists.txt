@@ -45,6 +45,11 @@ add_test(NAME cli.bad_value_in_parameter_file_names_that_file
           ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameter_value.toml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME cli.validate_only_unknown_test_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "validate --only: 'cutting' is not a lab test \\(bending, compression, tension, shear\\)"
+          ${PROJECT_BINARY_DIR}/stemcut validate --only cutting --out ${PROJECT_BINARY_DIR}/test_out/validate_only_bad
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The isotropic lattice is unchanged by the wood code: its reduced compression curve, byte for byte,
 # against the one the code before the change wrote (tests/data/reference/README.md).
 set(ISO_OUT ${PROJECT_BINARY_DIR}/test_out/isotropic_compression)
