@@ -31,7 +31,7 @@ static void read_solver(ScenarioReader& r, sim::SolverSettings& s) {
   s.max_speed = r.quantity("solver.max_speed", Dim::velocity, s.max_speed, Range::positive());
 }
 
-// [tissue.xylem], [tissue.phloem], [tissue.pith] (docs/scenario.md, "Tissues"). The xylem is
+// [tissue.xylem], [tissue.phloem], [tissue.pith] (docs/scenario.md, "[tissue.xylem], ..."). The xylem is
 // [material.stem] with the [bond] values; the others may have their own material and factors on
 // the xylem's bond values. Every table and key is optional: left out, a tissue is the xylem.
 static void read_tissues(ScenarioReader& r, stem::MaterialSpec& m) {
@@ -75,7 +75,7 @@ static void read_materials(ScenarioReader& r, stem::MaterialSpec& m) {
   read_tissues(r, m);
 }
 
-// [bond.across_grain] ratios T/L and [bond.hankinson_exponent] (docs/scenario.md, "Grain").
+// [bond.across_grain] ratios T/L and [bond.hankinson_exponent] (docs/scenario.md, "[bond.across_grain] ...").
 // The ratios are in (0, 1]: across the grain wood is neither stiffer nor stronger than along it
 // (USDA Wood Handbook FPL-GTR-190, tables 5-1 and 5-3). Left out: 1, the isotropic lattice.
 static void read_grain(ScenarioReader& r, stem::GrainSpec& g) {

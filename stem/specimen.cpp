@@ -106,7 +106,6 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
           q.sigma_max *= x;
           q.tau_max *= x;
         }
-        ++info.family_count[static_cast<int>(grain_family(theta))];
         return q;
       });
   s.bond_model.set_damping(bond.damping_ratio, s.model);

@@ -62,7 +62,6 @@ struct SpecimenInfo {
   // the bond parameters as built (after BondSpec::scaled_to)
   double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
   double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
-  int family_count[3] = {0, 0, 0};  // bonds along, oblique to and across the grain (GrainFamily)
 };
 
 // How many bonds of each family join each pair of tissues (for the run log and the tests).

@@ -60,7 +60,7 @@ WoodDerivation derive_wood(const CylinderSpec& geo, const BondSpec& base, const 
   d.bond.grain = GrainSpec{};
   d.bond.grain.sigma.exponent = d.bond.grain.tau.exponent = d.bond.grain.disk.exponent = t.exponent;
   // 1. k_T / k_L and k_L on the affine moduli, then corrected once by the virtual test's
-  //    relaxation (relaxed / affine) so that the relaxed lattice meets E_L and E_T / E_L
+  //    relaxation (relaxed / affine) so that the relaxed lattice meets E_T / E_L
   double affine_target = t.stiffness_ratio;
   LatticeModuli unit;
   double ratio = 1;
@@ -92,8 +92,8 @@ WoodDerivation derive_wood(const CylinderSpec& geo, const BondSpec& base, const 
   d.moduli = {e * d.bond.kn, unit.E_T * d.bond.kn * d.relaxation.E_T, g * d.bond.kn};
   d.measured = {d.virtual_test.relaxed.E_L * f, d.virtual_test.relaxed.E_T * f, d.virtual_test.relaxed.G_LT * f};
   // The strengths, each a first break under its stress state in the relaxed lattice: the virtual
-  // test's largest bond stress per unit macroscopic stress (BondLoad) x the lab stress. Bond
-  // stresses are linear in k_L at a given macroscopic stress, so the last test's loads hold.
+  // test's largest bond stress per unit macroscopic stress (BondLoad) x the lab stress. These
+  // ratios do not depend on k_L (all springs scale together), so the last test's loads hold.
   const VirtualLatticeResult& v = d.virtual_test;
   constexpr int along = static_cast<int>(GrainFamily::along), across = static_cast<int>(GrainFamily::across);
   // 3. sigma_L: sigma = k_n kappa L (z + R_B) at M = F S / 4, kappa = M / (E J) (docs/parameters.md),
