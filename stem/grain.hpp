@@ -32,7 +32,6 @@ struct GrainProperty {
 // The across-grain ratios and exponents of the five bond properties.
 struct GrainSpec {
   GrainProperty kn, ks, sigma, tau, disk;
-  bool isotropic() const { return kn.ratio == 1 && ks.ratio == 1 && sigma.ratio == 1 && tau.ratio == 1 && disk.ratio == 1; }
 };
 
 }  // namespace stem
