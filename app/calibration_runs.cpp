@@ -24,14 +24,29 @@ const std::map<std::string, std::string>& factor_keys() {
       // the stem as wood: the across-grain ratios (docs/scenario.md, "[bond.across_grain]")
       {"kn_T", "bond.across_grain.normal_stiffness_ratio"}, {"ks_T", "bond.across_grain.shear_stiffness_ratio"},
       {"sigma_T", "bond.across_grain.normal_strength_ratio"}, {"tau_T", "bond.across_grain.shear_strength_ratio"},
-      {"Rb_T", "bond.across_grain.disk_radius_ratio"}};
+      {"Rb_T", "bond.across_grain.disk_radius_ratio"},
+      // tied pairs: the primary key here, its follower set by set_factor
+      {"k_L", "bond.normal_stiffness"}, {"k_T", "bond.across_grain.normal_stiffness_ratio"}};
   return keys;
+}
+
+void set_factor(toml::table& t, const std::string& symbol, double v) {
+  set_path(t, factor_keys().at(symbol), v);
+  if (symbol == "k_L") {
+    // The wood set's rule (docs/parameters.md, "The wood set"): k_s = k_n / (2 (1 + nu)), nu the stem's.
+    const auto nu = t["material"]["stem"]["poisson"].value<double>();
+    if (!nu) throw sim::UserError("factor k_L needs material.stem.poisson (a plain number) in the base parameters");
+    set_path(t, "bond.shear_stiffness", v / (2 * (1 + *nu)));
+  } else if (symbol == "k_T") {
+    set_path(t, "bond.across_grain.shear_stiffness_ratio", v);  // one T/L ratio for both bond stiffnesses
+  }
 }
 
 void check_factor_symbol(const std::string& table, const std::string& symbol) {
   if (!factor_keys().count(symbol))
     throw sim::UserError(table + ": factor '" + symbol +
-                         "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb, kn_T, ks_T, sigma_T, tau_T, Rb_T)");
+                         "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb, kn_T, ks_T, sigma_T, tau_T, Rb_T, "
+                         "k_L, k_T)");
 }
 
 void set_path(toml::table& t, const std::string& dotted, double v) {
@@ -58,7 +73,7 @@ void write_parameter_file(const std::string& path, const std::string& base_file,
   toml::table p;
   for (const char* t : {"material", "contact", "bond", "tissue"})
     if (base.contains(t)) p.insert(t, *base[t].as_table());
-  for (const auto& [sym, v] : values) set_path(p, factor_keys().at(sym), v);
+  for (const auto& [sym, v] : values) set_factor(p, sym, v);
   std::ofstream f(path);
   f << header << p << "\n";
   if (!f) throw sim::UserError(path + ": cannot write the parameter file");
@@ -138,7 +153,7 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
                               const std::map<std::string, double>& values, const std::string& run_name,
                               const std::string& header, int threads) {
   toml::table t = base;
-  for (const auto& [sym, v] : values) set_path(t, factor_keys().at(sym), v);
+  for (const auto& [sym, v] : values) set_factor(t, sym, v);
   if (!t.contains("run")) t.insert("run", toml::table{});
   t["run"].as_table()->insert_or_assign("name", run_name);
   fs::create_directories(dir);

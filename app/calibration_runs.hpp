@@ -15,10 +15,15 @@
 
 namespace app {
 
-// The factors of the study's table1, by symbol, and the scenario key each one sets.
+// The factors a calibration can vary (the study's table1, the bond values, the across-grain ratios),
+// by symbol, and the scenario key each one sets (for a tied factor, its primary key).
 const std::map<std::string, std::string>& factor_keys();
 // Throws a UserError naming `table` when a symbol is not one of them.
 void check_factor_symbol(const std::string& table, const std::string& symbol);
+
+// Sets a factor's key to v, and a tied factor's follower: k_L sets bond.normal_stiffness and
+// bond.shear_stiffness = k_L / (2 (1 + nu)); k_T sets both across-grain stiffness ratios.
+void set_factor(toml::table& t, const std::string& symbol, double v);
 
 // t[a][b][c] = v for dotted = "a.b.c", creating the tables on the way.
 void set_path(toml::table& t, const std::string& dotted, double v);
