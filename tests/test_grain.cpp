@@ -288,3 +288,17 @@ TEST_CASE("Calibration factors: the across-grain ratios are factors a calibratio
   CHECK(setup.bond.grain.kn.ratio == Approx(0.04618));  // the rest from the wood set
   std::filesystem::remove(out);
 }
+
+TEST_CASE("Calibration factors: the tied k_L and k_T set their followers by the wood set's rules", "[grain][input]") {
+  const std::string out = (std::filesystem::temp_directory_path() / "stemcut_test_k_tied.toml").string();
+  app::write_parameter_file(out, "scenarios/parameters/wood.toml", {{"k_L", 2.0e13}, {"k_T", 0.08}}, "# test\n");
+  app::ScenarioReader r("scenarios/tests/reduced/compression.toml");
+  r.overlay(out, {"bond", "contact", "material", "tissue"});
+  const auto setup = app::read_lab_setup(r);
+  CHECK(setup.bond.kn == 2.0e13);
+  CHECK(setup.bond.ks == Approx(2.0e13 / (2 * (1 + 0.4))).epsilon(1e-12));  // nu = 0.4, the stem's
+  CHECK(setup.bond.grain.kn.ratio == 0.08);
+  CHECK(setup.bond.grain.ks.ratio == 0.08);
+  CHECK(setup.bond.grain.sigma.ratio == Approx(0.05898));  // untouched: the wood set's
+  std::filesystem::remove(out);
+}
