@@ -78,4 +78,12 @@ struct WoodArgs {
   std::string out;               // parameter file to write ("" = print only)
 };
 int cmd_wood(const WoodArgs& a);
+// stemcut gap FILE --measured DIR: where the base model's curves depart from measured ones
+// (docs/gap.md). The base model's simulations are cached by what they simulate.
+struct GapArgs {
+  BatchArgs batch;       // FILE, --out (default out/gap), --jobs, --job-list
+  std::string measured;  // DIR with specimens.csv and optional curves/
+  std::string cache;     // default out/gap_cache
+};
+int cmd_gap(const GapArgs& a);
 }  // namespace app

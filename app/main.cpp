@@ -1,6 +1,7 @@
 // stemcut: the command-line program. Subcommands in the spirit of git:
 //   stemcut run FILE [--out DIR] [--rate-check]   run a scenario (a lab test)
 //   stemcut validate [--parameters FILE] [--per-specimen]   the four lab tests vs the rig
+//   stemcut gap FILE --measured DIR                 where the model departs from measured curves
 //   stemcut doe fit TABLE --response COL | doe design pb|bbd|ccd --factors FILE   DOE statistics
 //   stemcut bench [--steps N]                       engine speed, ns per particle-step
 //   stemcut mesh cylinder --diameter D --length L --out FILE   a rod mesh for fixtures
@@ -60,6 +61,12 @@ int main(int argc, char** argv) {
   auto* c_cmp = batch("compare", "cutting runs side by side: flat versus bevel face to the stubble, sweeps of the radial "
                                  "and bevel angles; table, plots, and the study's findings tested", compare,
                       "scenarios/compare_edges.toml", "cutting runs");
+  app::GapArgs gap;
+  auto* c_gap = batch("gap", "the sim-to-real gap diagnosis: where the base model's curves depart from measured ones "
+                             "(gap_map.csv, .md, .png)", gap.batch, "scenarios/gap.toml", "simulations");
+  c_gap->add_option("--measured", gap.measured, "measured data: DIR/specimens.csv and optional DIR/curves/<test>/<specimen>.csv "
+                                                "(docs/gap.md)")->required();
+  c_gap->add_option("--cache", gap.cache, "simulations cached by what they simulate (default: out/gap_cache)");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -132,6 +139,7 @@ int main(int argc, char** argv) {
     if (*c_run) return app::cmd_run(run);
     if (*c_wood) return app::cmd_wood(wood);
     if (*c_joint) return app::cmd_joint(joint);
+    if (*c_gap) return app::cmd_gap(gap);
     if (*c_sweep) return app::cmd_sweep(sweep);
     if (*c_cmp) return app::cmd_compare(compare);
     if (*c_val) return app::cmd_validate(val);

@@ -20,6 +20,11 @@ struct LabTestInfo {
   // table7's columns of this test (scenarios/reference/table7_physical_tests.csv): the governing
   // diameter (mm), the peak force (N) and a length (mm); "" = none (bending: the paper's mean only)
   const char *table7_diameter, *table7_force, *table7_length;
+  // n of the peak's F ~ D^n between specimens of other diameters, as the model scales them
+  // (validate --per-specimen: the whole lattice scaled, an exactly similar lattice has the same
+  // stresses), and why: what the gap diagnosis compares the measured exponent with.
+  double size_exponent;
+  const char* size_exponent_why;
 };
 
 const std::vector<LabTestInfo>& lab_tests();

@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp test_gap.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -36,6 +36,21 @@ set_tests_properties(cli.validate_reduced_per_specimen PROPERTIES FIXTURES_SETUP
   PASS_REGULAR_EXPRESSION "Specimen by specimen.*wrote")
 add_test(NAME output.validate_tables_and_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_validate.py ${VAL_OUT})
 set_tests_properties(output.validate_tables_and_plots PROPERTIES FIXTURES_REQUIRED validate_run)
+# stemcut gap end to end on the reduced scenarios and the study's measured data; then resumed
+# from its cache (nothing simulated again), and a bad measured file refused before any run.
+set(GAP_OUT ${PROJECT_BINARY_DIR}/test_out/gap)
+add_test(NAME cli.gap_reduced_map
+  COMMAND sh -c "rm -rf ${GAP_OUT} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_reduced_map PROPERTIES FIXTURES_SETUP gap_run
+  PASS_REGULAR_EXPRESSION "1/1\\] base done.*The largest gaps.*1/1\\] base already done \\(resumed\\).*wrote")
+add_test(NAME output.gap_map_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gap.py ${GAP_OUT})
+set_tests_properties(output.gap_map_reads_back PROPERTIES FIXTURES_REQUIRED gap_run)
+add_test(NAME cli.gap_unknown_test_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "measured_unknown_test/specimens.csv:3: column 'test': 'three_point_bend' is not a test"
+          ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured ${CMAKE_CURRENT_SOURCE_DIR}/data/measured_unknown_test
+          --out ${PROJECT_BINARY_DIR}/test_out/gap_bad --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.parameter_file_with_other_tables_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_parameters.toml: table 'test': a parameter file holds only the tables \\[bond\\]"
           ${PROJECT_BINARY_DIR}/stemcut validate --parameters ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_parameters.toml
