@@ -36,6 +36,12 @@ set_tests_properties(cli.validate_reduced_per_specimen PROPERTIES FIXTURES_SETUP
   PASS_REGULAR_EXPRESSION "Specimen by specimen.*wrote")
 add_test(NAME output.validate_tables_and_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_validate.py ${VAL_OUT})
 set_tests_properties(output.validate_tables_and_plots PROPERTIES FIXTURES_REQUIRED validate_run)
+# A table saved by a spreadsheet (CR LF line endings) reads as any other.
+add_test(NAME cli.doe_fit_reads_a_crlf_table
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut doe fit ${CMAKE_CURRENT_SOURCE_DIR}/data/doe_table_crlf.csv --response force --model linear
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.doe_fit_reads_a_crlf_table PROPERTIES PASS_REGULAR_EXPRESSION "A +2\\.1250")
+
 # stemcut gap end to end on the reduced scenarios and the study's measured data; then resumed
 # from its cache (nothing simulated again), and a bad measured file refused before any run.
 set(GAP_OUT ${PROJECT_BINARY_DIR}/test_out/gap)
