@@ -27,7 +27,7 @@ int cmd_wood(const WoodArgs& a) {
     << " --exponent " << fmt("%g", t.exponent) << "`\n"
     << "# (docs/parameters.md, \"The wood set\"): not tuned to any simulated result.\n"
     << "# `stemcut validate --parameters FILE` replaces the scenarios' [material], [contact], [bond], [tissue] with these.\n\n"
-    << "[material.stem]              # CKS xylem (physics.md)\ndensity = \"1014 kg/m^3\"\nyoungs_modulus = \"6.46 GPa\"\npoisson = 0.4\n\n"
+    << "[material.stem]              # CKS xylem (docs/physics.md)\ndensity = \"1014 kg/m^3\"\nyoungs_modulus = \"6.46 GPa\"\npoisson = 0.4\n\n"
     << "[material.steel]\ndensity = \"7850 kg/m^3\"\nyoungs_modulus = \"205.4 GPa\" # from G = 79 GPa, nu = 0.3\npoisson = 0.3\n\n"
     << "[contact.stem_stem]          # table1 level 0\nrestitution = 0.40\nstatic_friction = 0.23\nrolling_friction = 0.34\n\n"
     << "[contact.stem_steel]\nrestitution = 0.46\nstatic_friction = 0.31\nrolling_friction = 0.25\n\n"

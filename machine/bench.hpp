@@ -1,5 +1,5 @@
 #pragma once
-// The cutting bench of the study (physics.md, "The cutting bench") as rigid bodies in Bullet:
+// The cutting bench of the study (docs/physics.md, "The cutting bench") as rigid bodies in Bullet:
 // the 400 mm cutter on a revolute joint, driven by the induction motor's rotor (its own body
 // on its own revolute joint) through the compliant belt; the carriage on a prismatic joint
 // along the rails, pulled by a traction drive that holds the feed speed through the force

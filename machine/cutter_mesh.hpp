@@ -1,5 +1,5 @@
 #pragma once
-// The circular cutter of the bench (physics.md, "The cutting bench") as a closed triangle
+// The circular cutter of the bench (docs/physics.md, "The cutting bench") as a closed triangle
 // mesh: a disc about the local z axis, centred at the origin, its flat face at z = -t/2 and
 // its other face at z = +t/2. The edge is ground on one side (single bevel: the flat face
 // runs straight out to the tip, the bevel comes down from the other face) or on both (double

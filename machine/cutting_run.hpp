@@ -1,5 +1,5 @@
 #pragma once
-// A cutting run on the bench (physics.md, "The cutting bench"): the stem, its stubble end held
+// A cutting run on the bench (docs/physics.md, "The cutting bench"): the stem, its stubble end held
 // by the clamp on the carriage, is fed into the spinning cutter. Bullet runs the machine
 // (motor, belt, cutter, carriage, sensor), the DEM the stem and its contact with the cutter's
 // mesh, coupled by BenchCoupling. The recorded cutting force is the sensor's, as on the rig.

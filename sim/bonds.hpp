@@ -1,6 +1,6 @@
 #pragma once
 // Parallel bonds (Potyondy & Cundall 2004 style, EDEM "Hertz-Mindlin with bonding"), exactly as
-// physics.md states them, with the I/J typo of the source paper corrected:
+// docs/physics.md states them, with the I/J typo of the source paper corrected:
 //   A = pi R_B^2, I = pi R_B^4 / 4, J = pi R_B^4 / 2.
 // BondModel is constant per run (per-bond parameters); BondState is what the step changes.
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // Hertz-Mindlin (no slip) contact with restitution damping and a Coulomb limit, as EDEM
-// implements it (physics.md, "Contact laws"; Tsuji et al. 1992 damping; Mindlin 1949 no-slip
+// implements it (docs/physics.md, "Contact laws"; Tsuji et al. 1992 damping; Mindlin 1949 no-slip
 // tangential stiffness). Inline: it is the innermost call of the contact loop.
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Materials and the mixing of a material pair into contact coefficients: the one place where
-// pair properties are formed (physics.md, "Contact laws").
+// pair properties are formed (docs/physics.md, "Contact laws").
 #include <string>
 #include <vector>
 

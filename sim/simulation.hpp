@@ -61,7 +61,7 @@ class Simulation {
   double kinetic_energy() const;
   int contact_count() const;  // particle-particle pairs in contact now
 
-  // Stable-step estimate (physics.md, "Stable time step").
+  // Stable-step estimate (docs/physics.md, "Stable time step").
   TimeStepReport stable_time_step() const;
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 #include <string>
-// The three-point bending test (physics.md, "The five physical tests"): the stem on two
+// The three-point bending test (docs/physics.md, "The five physical tests"): the stem on two
 // cylindrical supports `span` apart, a cylindrical indenter driven down at mid-span.
 #include "stem/lab_test.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Caragana korshinskii stem (CKS) defaults from the source study (physics.md; Cao et al. 2024,
+// Caragana korshinskii stem (CKS) defaults from the source study (docs/physics.md; Cao et al. 2024,
 // Front. Plant Sci. 15:1457243, Table 1 medium levels and the measured bulk properties).
 // The scenario files repeat these values so a user sees and edits them there.
 namespace stem::cks {

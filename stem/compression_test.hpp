@@ -1,6 +1,6 @@
 #pragma once
 #include <string>
-// Radial compression (physics.md, "The five physical tests"): a 20 mm segment lying on a flat
+// Radial compression (docs/physics.md, "The five physical tests"): a 20 mm segment lying on a flat
 // steel plate, a second plate driven down onto it. The upper plate is the load cell.
 #include "stem/lab_test.hpp"
 

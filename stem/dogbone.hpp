@@ -1,5 +1,5 @@
 #pragma once
-// The axial tension specimen: a dog-bone, as the study machined it (physics.md, "Specimens"):
+// The axial tension specimen: a dog-bone, as the study machined it (docs/physics.md, "Specimens"):
 // a cylindrical neck, circular-arc fillets tangent to it, and stepped ends (shoulders) for the
 // grips. The neck is far thinner than the stem, so the dog-bone has its own, finer packing: a
 // polar O-grid of constant cell pitch h, a central cell and rings k = 1, 2, ... of 6k cells at

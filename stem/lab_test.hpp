@@ -1,5 +1,5 @@
 #pragma once
-// The four virtual lab tests of the source study (physics.md, "The five physical tests") share
+// The four virtual lab tests of the source study (docs/physics.md, "The five physical tests") share
 // one shape: a specimen, fixtures, one fixture driven at a constant speed (the crosshead) whose
 // load cell gives the F-x curve, the others holding the specimen. This header is that shared
 // part: the setup of any test, the rig ready to step, the run loop, and its result.

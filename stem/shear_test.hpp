@@ -1,6 +1,6 @@
 #pragma once
 #include <string>
-// Shear fracture (physics.md, "The five physical tests"): the 100 mm stem lies across two
+// Shear fracture (docs/physics.md, "The five physical tests"): the 100 mm stem lies across two
 // steel support blocks with a slot between them; a hold-down block sits on the stem above
 // each support (the stem is held on both sides of the blade's path); a flat-edged steel blade
 // is driven down through the slot. The blade is the load cell. All blocks are triangle meshes

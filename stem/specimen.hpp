@@ -11,7 +11,7 @@
 
 namespace stem {
 
-// The two readings of the study's "bonded disk scale" (physics.md, "two cautions").
+// The two readings of the study's "bonded disk scale" (docs/physics.md, "two cautions").
 enum class DiskReading { absolute_radius, scale_of_smaller_radius };
 
 // The xylem's bond values along the grain (L); across it they are grain.*.ratio x these, and a

@@ -1,6 +1,6 @@
 #pragma once
 #include <string>
-// Axial tension (physics.md, "The five physical tests"): the dog-bone (stem/dogbone.hpp) with
+// Axial tension (docs/physics.md, "The five physical tests"): the dog-bone (stem/dogbone.hpp) with
 // the outer `grip_length` of each shoulder held by a grip; the right grip is pulled along +x
 // (the load cell), the left one holds. The grips clamp the particles (sim::Clamp), as wedge
 // grips clamp the stepped ends.
