@@ -97,7 +97,7 @@ int cmd_validate(const ValidateArgs& a) {
   }
   std::filesystem::create_directories(a.out);
   // Files of an earlier validation in this folder must not pass for this one's.
-  for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv"})
+  for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv", "validated_parameters.toml"})
     std::filesystem::remove(std::filesystem::path(a.out) / stale);
   for (const auto& t : tests) std::filesystem::remove(std::filesystem::path(a.out) / (t.name + ".png"));
   install_signal_handlers();
@@ -225,6 +225,11 @@ int cmd_validate(const ValidateArgs& a) {
   md << "\n";
   std::ofstream(a.out + "/validation.md") << md.str();
   csv.close();
+  // The stamp of what was validated (calibration_runs.hpp, validation_done): written by the run
+  // itself, so that a validation run from a job list (GNU parallel, Slurm) counts as done too.
+  if (!a.parameters.empty())
+    std::filesystem::copy_file(a.parameters, a.out + "/validated_parameters.toml",
+                               std::filesystem::copy_options::overwrite_existing);
   std::printf("\n%s", md.str().c_str());
   std::printf("\nwrote %s/validation.md, validation.csv%s\n", a.out.c_str(),
               a.per_specimen ? ", specimens.csv, distribution.csv" : "");

@@ -52,6 +52,14 @@ set_tests_properties(cli.gap_reduced_map PROPERTIES FIXTURES_SETUP gap_run
   PASS_REGULAR_EXPRESSION "1/1\\] base done.*The largest gaps.*1/1\\] base already done \\(resumed\\).*wrote")
 add_test(NAME output.gap_map_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gap.py ${GAP_OUT})
 set_tests_properties(output.gap_map_reads_back PROPERTIES FIXTURES_REQUIRED gap_run)
+# The job-list route: the base model written as a job list, run by the shell as GNU parallel or a
+# Slurm array would, then collected by the same command.
+set(GAP_JL ${PROJECT_BINARY_DIR}/test_out/gap_job_list)
+add_test(NAME cli.gap_job_list_runs_and_collects
+  COMMAND sh -c "rm -rf ${GAP_JL} && mkdir -p ${GAP_JL} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt && test ! -e ${GAP_JL}/gap_map.csv && sh ${GAP_JL}/jobs.txt > /dev/null 2>&1 && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 of 1 validation to do, written to.*The largest gaps.*wrote")
 add_test(NAME cli.gap_unknown_test_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "measured_unknown_test/specimens.csv:3: column 'test': 'three_point_bend' is not a test"
           ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured ${CMAKE_CURRENT_SOURCE_DIR}/data/measured_unknown_test
