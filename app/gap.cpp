@@ -36,12 +36,14 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
-// The cache key of the base model: the parameter set's values (not its comments) and the text of
-// each lab scenario it runs, so that a changed scenario is simulated again.
+// The cache key of the base model: the simulator itself (this executable's bytes), the parameter
+// set's values (not its comments) and the text of each lab scenario it runs, so that a rebuilt
+// simulator or a changed scenario is simulated again.
 std::string base_key(const std::string& params, const std::string& scenarios, const std::vector<std::string>& labels) {
   std::ostringstream canon;
   canon << parse_scenario(params);
-  std::uint64_t h = fnv1a(canon.str());
+  std::uint64_t h = fnv1a(file_text(self_exe()));
+  h = fnv1a(canon.str(), h);
   for (const auto& l : labels) h = fnv1a(file_text(scenarios + "/" + l + ".toml"), h);
   char b[24];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
