@@ -14,7 +14,6 @@ namespace calibration {
 // What the base model gives for one test.
 struct SimulatedTest {
   std::vector<double> displacement, force;  // m, N: the nominal specimen's curve
-  double diameter = 0;                      // m, the nominal specimen's
   // The exponent n of F ~ D^n across specimens of other diameters, and where it comes from.
   double diameter_exponent = 0;
   std::string exponent_source;

@@ -124,7 +124,6 @@ TEST_CASE("Gap map: relative error and z of the peak against three specimens; th
   for (auto& x : f) x *= 1.2;  // peak 120 N
   s.displacement = d;
   s.force = f;
-  s.diameter = 6e-3;
   s.diameter_exponent = 2;
   s.exponent_source = "similarity";
   s.peak_cv = NAN;
