@@ -86,4 +86,13 @@ struct GapArgs {
   std::string cache;     // default out/gap_cache
 };
 int cmd_gap(const GapArgs& a);
+// stemcut gap selftest FILE --cases N --seed S: the diagnosis on measured sets made by the
+// simulator itself, each with one effect (or none) switched on and hidden (docs/gap.md).
+struct GapSelftestArgs {
+  BatchArgs batch;  // FILE, --out (default out/gap_selftest), --jobs, --job-list
+  std::string cache;
+  int cases = 10;
+  unsigned seed = 1;
+};
+int cmd_gap_selftest(const GapSelftestArgs& a);
 }  // namespace app

@@ -65,8 +65,19 @@ int main(int argc, char** argv) {
   auto* c_gap = batch("gap", "the sim-to-real gap diagnosis: where the base model's curves depart from measured ones "
                              "(gap_map.csv, .md, .png)", gap.batch, "scenarios/gap.toml", "simulations");
   c_gap->add_option("--measured", gap.measured, "measured data: DIR/specimens.csv and optional DIR/curves/<test>/<specimen>.csv "
-                                                "(docs/gap.md)")->required();
+                                                "(docs/gap.md)");
   c_gap->add_option("--cache", gap.cache, "simulations cached by what they simulate (default: out/gap_cache)");
+  c_gap->get_option("file")->required(false);  // not with `gap selftest`: checked in cmd_gap
+  app::GapSelftestArgs selftest;
+  auto* c_self = c_gap->add_subcommand("selftest", "the diagnosis checked blind: measured sets made by the simulator, "
+                                                   "each with one effect of the library (or none) switched on and hidden");
+  c_self->add_option("file", selftest.batch.file, "the gap file (TOML), e.g. scenarios/gap.toml")->required();
+  c_self->add_option("--cases", selftest.cases, "number of measured sets (default 10)")->check(CLI::PositiveNumber);
+  c_self->add_option("--seed", selftest.seed, "seed of the cases (effect, magnitude, specimens; default 1)");
+  c_self->add_option("--out", selftest.batch.out, "output folder (default out/gap_selftest)");
+  c_self->add_option("--cache", selftest.cache, "simulations cached by what they simulate (default: out/gap_cache)");
+  c_self->add_option("--jobs", selftest.batch.jobs, "simulations at a time (default 1)")->check(CLI::PositiveNumber);
+  c_self->add_option("--job-list", selftest.batch.job_list, "write the simulations to this file instead of running them");
   app::DoeFitArgs dfit;
   app::DoeDesignArgs ddes;
   auto* c_doe = cli.add_subcommand("doe", "design-of-experiments statistics (Design-Expert's part of the work)");
@@ -139,6 +150,7 @@ int main(int argc, char** argv) {
     if (*c_run) return app::cmd_run(run);
     if (*c_wood) return app::cmd_wood(wood);
     if (*c_joint) return app::cmd_joint(joint);
+    if (*c_self) return app::cmd_gap_selftest(selftest);
     if (*c_gap) return app::cmd_gap(gap);
     if (*c_sweep) return app::cmd_sweep(sweep);
     if (*c_cmp) return app::cmd_compare(compare);

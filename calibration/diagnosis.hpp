@@ -1,0 +1,104 @@
+#pragma once
+// Which unmodelled effect, and how far the gap shrinks (docs/gap.md, parts 2 and 3). Pure: the
+// base model's simulated curves, the material effects' simulated levels and the measured
+// features in; each effect's fit, its held-out misfit, its evidence and the verdict out.
+//
+// The misfit of a prediction is J = sum_i r_i^2, r_i = (predicted_i - measured_i) / s_i, over the
+// measured features i (s_i: the specimens' sd, else default_cv x |measured|): a chi-square when
+// the specimens' scatter is the noise. Each effect's parameters are fitted by minimising J inside
+// the prior box (NLopt BOBYQA from several starts). The evidence charges for parameters as the
+// Bayesian information criterion does: evidence = (J_base - J_fit) - k ln n. The held-out misfit
+// is cross-validated: each feature (or fold of features) predicted by the fit to the others.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "calibration/curve_features.hpp"
+#include "calibration/effects.hpp"
+#include "calibration/gap_map.hpp"
+
+namespace calibration {
+
+// test -> feature -> value, in the gap map's units (mm, N/mm, N, mJ, -).
+using Prediction = std::map<std::string, std::map<std::string, double>>;
+
+// The features of gap_features() a single curve gives (not scatter_cv, diameter_exponent).
+std::map<std::string, double> curve_feature_values(const Curve& c, const CurveFeatureSettings& s);
+
+struct Observation {
+  std::string test, feature, unit;
+  double measured = 0, scale = 0;
+  bool scale_from_sd = false;  // else default_cv x |measured|
+};
+// The gap map's rows with a measured value, except the scatter and the diameter exponent (the
+// base runs the nominal specimen only).
+std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv);
+
+// A simulation of the lab tests with a material effect at `values` (one per parameter, SI).
+struct MaterialLevel {
+  std::vector<double> values;
+  std::map<std::string, Curve> curves;  // by test name
+};
+
+struct DiagnosisInput {
+  std::map<std::string, Curve> base;            // by test name
+  std::map<std::string, TestContext> context;   // by test name
+  std::vector<const EffectInfo*> effects;       // the library to try
+  // Material effects: the base model's own value of each parameter, and the simulated levels
+  // (one at a time about the base: each level differs from the base in one parameter).
+  std::map<std::string, std::vector<double>> base_values;
+  std::map<std::string, std::vector<MaterialLevel>> levels;
+  std::vector<Observation> observations;
+  CurveFeatureSettings features;
+  double default_cv = 0.1;
+  int pair_candidates = 3;  // pairs are tried among the best this many single effects
+};
+
+struct ParameterEstimate {
+  std::string effect, name, test;  // test: "" for a shared parameter
+  std::string unit;
+  double value = 0, lo = 0, hi = 0;  // printed units; [lo, hi]: the profile interval (Delta J = 1 x max(1, J/dof))
+};
+
+struct EffectFit {
+  std::string name;                  // the effect, or "a+b" for a pair
+  std::vector<std::string> members;
+  std::vector<ParameterEstimate> parameters;
+  int k = 0;                         // fitted parameters
+  double misfit_before = 0, misfit_after = 0;    // on every observation (the fit's)
+  double heldout_before = 0, heldout_after = 0;  // cross-validated
+  double evidence = 0;
+  bool explains = false;             // evidence > 2 and the misfit left is within chi-square 95 %
+  std::string verdict;
+  std::map<std::string, double> test_before, test_after, test_heldout_after;  // per test
+  Prediction prediction;             // at the fit, every feature of every simulated test
+};
+
+struct Diagnosis {
+  int n = 0;                          // observations
+  double base_misfit = 0, threshold = 0;  // J_base, chi-square 95 % of n
+  bool significant = false;
+  std::vector<EffectFit> ranked;      // single effects, best evidence first
+  std::vector<EffectFit> pairs;       // best first
+  std::string answer;                 // effect name, "a+b" (not separable), "none" or "unexplained"
+  std::vector<std::string> answer_members;
+  std::string separation;             // for a tie: which measurement would separate them
+  Prediction base_prediction;
+};
+
+Diagnosis diagnose(const DiagnosisInput& in);
+
+// Curves to draw for a fit: the transforms at the fitted values on the base curves, or on the
+// material effect's simulated level nearest the fit (the surrogate interpolates features, not
+// curves); `level` says which ("base", or the level's values).
+std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level);
+
+// Curves to draw for a fit: the transforms at the fitted values on the base curves, or on the
+// material effect's simulated level nearest the fit (the surrogate interpolates features, not
+// curves); `level` says which ("base", or the level's values).
+std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level);
+
+// The misfit of a prediction on the observations.
+double misfit(const Prediction& p, const std::vector<Observation>& obs);
+
+}  // namespace calibration
