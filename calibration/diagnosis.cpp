@@ -322,14 +322,21 @@ double test_misfit(const Prediction& p, const std::vector<Observation>& obs, con
   return misfit(p, sub);
 }
 
-EffectFit evaluate(const Model& m, const Candidate& c, double base_J, const Prediction& base_p, bool intervals) {
+// Fits a candidate on all observations (from `start` too, when given) and cross-validated.
+EffectFit evaluate(const Model& m, const Candidate& c, double base_J, const Prediction& base_p, bool intervals,
+                   const std::vector<double>& start = {}) {
   const auto& obs = m.input().observations;
   const int n = static_cast<int>(obs.size());
   EffectFit r;
   r.name = c.name();
   for (auto* e : c.effects) r.members.push_back(e->name);
   r.k = static_cast<int>(c.slots.size());
-  const FitResult best = fit(m, c, obs);
+  FitResult best = start.empty() ? fit(m, c, obs) : fit(m, c, obs, {}, {}, false);
+  if (!start.empty()) {
+    const FitResult warm = fit(m, c, obs, {}, start, false);
+    if (warm.J < best.J) best = warm;
+  }
+  r.coordinates = best.x;
   r.misfit_before = base_J;
   r.misfit_after = best.J;
   r.prediction = m.predict(c, best.x);
@@ -346,7 +353,11 @@ EffectFit evaluate(const Model& m, const Candidate& c, double base_J, const Pred
     std::vector<Observation> train, held;
     std::set<int> in_fold(fold.begin(), fold.end());
     for (int i = 0; i < n; ++i) (in_fold.count(i) ? held : train).push_back(obs[i]);
-    const FitResult f = fit(m, c, train);
+    // from "no effect" and from the fit to all (a local search from each: the folds differ
+    // from the whole by one or a few features)
+    FitResult f = fit(m, c, train, {}, {}, false);
+    const FitResult warm = fit(m, c, train, {}, best.x, false);
+    if (warm.J < f.J) f = warm;
     const Prediction p = m.predict(c, f.x);
     r.heldout_after += misfit(p, held);
     for (const auto& o : held) r.test_heldout_after[o.test] += misfit(p, {o});
@@ -460,7 +471,9 @@ Diagnosis diagnose(const DiagnosisInput& in) {
       const EffectInfo& eb = require_effect(d.ranked[b].name, "the gap diagnosis");
       if (ea.kind == EffectKind::material && eb.kind == EffectKind::material) continue;
       if (!(d.ranked[a].evidence > 0 && d.ranked[b].evidence > 0)) continue;
-      d.pairs.push_back(evaluate(m, m.candidate({&ea, &eb}), d.base_misfit, d.base_prediction, false));
+      std::vector<double> start = d.ranked[a].coordinates;  // the two singles' fits side by side
+      start.insert(start.end(), d.ranked[b].coordinates.begin(), d.ranked[b].coordinates.end());
+      d.pairs.push_back(evaluate(m, m.candidate({&ea, &eb}), d.base_misfit, d.base_prediction, false, start));
     }
   std::stable_sort(d.pairs.begin(), d.pairs.end(), [](const EffectFit& a, const EffectFit& b) { return a.evidence > b.evidence; });
   // The answer.

@@ -72,6 +72,7 @@ struct EffectFit {
   std::string verdict;
   std::map<std::string, double> test_before, test_after, test_heldout_after;  // per test
   Prediction prediction;             // at the fit, every feature of every simulated test
+  std::vector<double> coordinates;   // the fit in the parameters' coordinates (a warm start for pairs)
 };
 
 struct Diagnosis {

@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp test_gap.cpp)
+  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -46,7 +46,7 @@ set_tests_properties(cli.doe_fit_reads_a_crlf_table PROPERTIES PASS_REGULAR_EXPR
 # from its cache (nothing simulated again), and a bad measured file refused before any run.
 set(GAP_OUT ${PROJECT_BINARY_DIR}/test_out/gap)
 add_test(NAME cli.gap_reduced_map
-  COMMAND sh -c "rm -rf ${GAP_OUT} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache"
+  COMMAND sh -c "rm -rf ${GAP_OUT} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_map PROPERTIES FIXTURES_SETUP gap_run
   PASS_REGULAR_EXPRESSION "1/1\\] base done.*The largest gaps.*1/1\\] base already done \\(resumed\\).*wrote")
@@ -56,10 +56,32 @@ set_tests_properties(output.gap_map_reads_back PROPERTIES FIXTURES_REQUIRED gap_
 # Slurm array would, then collected by the same command.
 set(GAP_JL ${PROJECT_BINARY_DIR}/test_out/gap_job_list)
 add_test(NAME cli.gap_job_list_runs_and_collects
-  COMMAND sh -c "rm -rf ${GAP_JL} && mkdir -p ${GAP_JL} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt && test ! -e ${GAP_JL}/gap_map.csv && sh ${GAP_JL}/jobs.txt > /dev/null 2>&1 && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt"
+  COMMAND sh -c "rm -rf ${GAP_JL} && mkdir -p ${GAP_JL} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt && test ! -e ${GAP_JL}/gap_map.csv && sh ${GAP_JL}/jobs.txt > /dev/null 2>&1 && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
-  PASS_REGULAR_EXPRESSION "1 of 1 validation to do, written to.*The largest gaps.*wrote")
+  PASS_REGULAR_EXPRESSION "1 of 1 validations to do, written to.*The largest gaps.*wrote")
+# The whole diagnosis (the effect library's level simulations, the fits, the simulator's check),
+# run twice: the second re-simulates nothing. Then the blind self-test on the same cache (three
+# cases: none and two effects), whose verdicts must all be right, and the files read back.
+set(GAP_DIAG ${PROJECT_BINARY_DIR}/test_out/gap_diagnosis)
+add_test(NAME cli.gap_reduced_diagnosis
+  COMMAND sh -c "rm -rf ${GAP_DIAG} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_DIAG} --cache ${GAP_DIAG}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_DIAG} --cache ${GAP_DIAG}/cache"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_reduced_diagnosis PROPERTIES FIXTURES_SETUP gap_diagnosis
+  PASS_REGULAR_EXPRESSION "9/9\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
+add_test(NAME output.gap_diagnosis_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnosis.py ${GAP_DIAG})
+set_tests_properties(output.gap_diagnosis_reads_back PROPERTIES FIXTURES_REQUIRED gap_diagnosis)
+add_test(NAME cli.gap_selftest_reduced
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut gap selftest scenarios/tests/gap_reduced.toml --cases 3 --seed 1
+          --out ${GAP_DIAG}/selftest --cache ${GAP_DIAG}/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_selftest_reduced PROPERTIES FIXTURES_REQUIRED gap_diagnosis
+  PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: 3 of 3")
+add_test(NAME cli.gap_unknown_effect_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
+          ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024
+          --out ${PROJECT_BINARY_DIR}/test_out/gap_bad_effect --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad_effect/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gap_unknown_test_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "measured_unknown_test/specimens.csv:3: column 'test': 'three_point_bend' is not a test"
           ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured ${CMAKE_CURRENT_SOURCE_DIR}/data/measured_unknown_test

@@ -1,0 +1,162 @@
+// The gap diagnosis's effect library and fits (calibration/effects.hpp, diagnosis.hpp): each
+// transform against its analytic law, and the diagnosis on synthetic data whose effect is known
+// (no simulation: the base curves are made here).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "calibration/diagnosis.hpp"
+#include "calibration/effects.hpp"
+#include "calibration/gap_map.hpp"
+#include "calibration/synthetic_data.hpp"
+#include "sim/types.hpp"
+
+using namespace calibration;
+
+namespace {
+
+// k N/m up to `peak` N, then a drop to 20 % and a short tail; sampled finely.
+Curve brittle(double k, double peak) {
+  Curve c;
+  const double xp = peak / k;
+  for (int i = 0; i <= 400; ++i) {  // the peak is the 300th point, exactly
+    const double x = xp * i / 300;
+    c.displacement.push_back(x);
+    c.force.push_back(i <= 300 ? peak * i / 300 : 0.2 * peak);
+  }
+  return c;
+}
+
+const TestContext ctx{15e-3 / 60, 15e-3 / 60, 2};
+
+std::map<std::string, Curve> base_tests() {
+  return {{"three_point_bending", brittle(37e3, 115)},
+          {"radial_compression", brittle(4e6, 1300)},
+          {"axial_tension", brittle(600e3, 75)},
+          {"shear_fracture", brittle(2e6, 320)}};
+}
+
+DiagnosisInput input_for(const std::map<std::string, Curve>& truth, const std::vector<std::string>& effects, std::uint64_t seed) {
+  DiagnosisInput in;
+  in.base = base_tests();
+  for (const auto& [t, c] : in.base) in.context[t] = ctx;
+  in.context["axial_tension"].rig_speed = 2e-3 / 60;
+  for (const auto& e : effects) in.effects.push_back(&require_effect(e, "test"));
+  std::map<std::string, double> d;
+  for (const auto& [t, c] : truth) d[t] = 6e-3;
+  const MeasuredData m = synthetic_measured(truth, d, SyntheticSpec{10, 0.05, 0.03, 0.002}, seed);
+  std::map<std::string, SimulatedTest> sim;
+  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
+  in.observations = observations_from_gap_map(gap_map(m, sim, in.features), in.default_cv);
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("fixture compliance: the series spring's slope and no change of the peak", "[diagnosis]") {
+  const Curve c = brittle(100e3, 100);  // 100 N/mm
+  const auto& e = require_effect("fixture_compliance", "test");
+  const double C = 5e-6;  // 5 mm/kN
+  const Curve t = apply_transform(e, {C}, c, ctx);
+  const auto f = curve_feature_values(t, {});
+  REQUIRE(f.at("linear_slope") == Approx(1e-3 / (1 / 100e3 + C)).epsilon(1e-9));  // N/mm
+  REQUIRE(f.at("peak") == Approx(100).epsilon(1e-12));
+  REQUIRE(f.at("displacement_at_peak") == Approx(1 + C * 100 * 1e3).epsilon(1e-9));  // 1 mm + C F
+  for (size_t k = 1; k < t.displacement.size(); ++k) REQUIRE(t.displacement[k] >= t.displacement[k - 1]);
+}
+
+TEST_CASE("sensor lowpass: a ramp lags by tau, the force by k v tau", "[diagnosis]") {
+  Curve c;
+  for (int i = 0; i <= 2000; ++i) {  // 100 N/mm for 2 mm, at 15 mm/min: 8 s
+    c.displacement.push_back(1e-6 * i);
+    c.force.push_back(100e3 * 1e-6 * i);
+  }
+  const double tau = 0.5;
+  const Curve t = apply_transform(require_effect("sensor_lowpass", "test"), {tau}, c, ctx);
+  // after many tau the first-order lag of a ramp is exactly F - (dF/dt) tau
+  const double rate = 100e3 * ctx.rig_speed;  // N/s
+  REQUIRE(c.force.back() - t.force.back() == Approx(rate * tau).epsilon(1e-6));
+}
+
+TEST_CASE("diameter and rate: the scale laws", "[diagnosis]") {
+  const Curve c = brittle(100e3, 100);
+  const Curve d = apply_transform(require_effect("diameter", "test"), {1.05}, c, ctx);
+  REQUIRE(curve_feature_values(d, {}).at("peak") == Approx(100 * 1.05 * 1.05).epsilon(1e-12));
+  REQUIRE(curve_feature_values(d, {}).at("displacement_at_peak") == Approx(1.05).epsilon(1e-12));
+  TestContext slow = ctx;
+  slow.rig_speed = ctx.reference_speed / 10;  // a decade slower
+  const Curve r = apply_transform(require_effect("rate", "test"), {0.08}, c, slow);
+  REQUIRE(curve_feature_values(r, {}).at("peak") == Approx(100 * 0.92).epsilon(1e-12));
+}
+
+TEST_CASE("seating toe: the displacement at peak grows by delta0 / 1.05, the peak not at all", "[diagnosis]") {
+  const Curve c = brittle(100e3, 100);
+  const Curve t = apply_transform(require_effect("seating_toe", "test"), {0.2e-3}, c, ctx);
+  const auto f = curve_feature_values(t, {});
+  REQUIRE(f.at("displacement_at_peak") == Approx(1 + 0.2 / 1.05).epsilon(1e-9));
+  REQUIRE(f.at("peak") == Approx(100));
+  REQUIRE(f.at("toe") > 0.05);  // a toe where the base has none
+}
+
+TEST_CASE("the effect library: unknown and unavailable effects are one clear error", "[diagnosis]") {
+  REQUIRE_THROWS_WITH(require_effect("bark_beetles", "gap.toml: effects.try"),
+                      Catch::Contains("gap.toml: effects.try: unknown effect 'bark_beetles'") &&
+                          Catch::Contains("anisotropy, phloem"));
+  REQUIRE_THROWS_WITH(require_effect("softening", "gap.toml: effects.try"), Catch::Contains("not built yet"));
+  // every available effect has a prior, its source and a parameter
+  for (const auto& e : effect_library()) {
+    if (!e.available) continue;
+    REQUIRE(!e.info.prior_source.empty());
+    REQUIRE(!e.info.parameters.empty());
+    for (const auto& p : e.info.parameters) REQUIRE(p.prior_lo < p.prior_hi);
+  }
+}
+
+TEST_CASE("the diagnosis finds a withheld fixture compliance and its magnitude", "[diagnosis]") {
+  const auto& fc = require_effect("fixture_compliance", "test");
+  std::map<std::string, Curve> truth = base_tests();
+  for (auto& [t, c] : truth) c = apply_transform(fc, {3e-6}, c, ctx);  // 3 mm/kN on every fixture
+  const DiagnosisInput in =
+      input_for(truth, {"fixture_compliance", "seating_toe", "sensor_lowpass", "diameter", "rate"}, 7);
+  const Diagnosis d = diagnose(in);
+  REQUIRE(d.significant);
+  REQUIRE(d.answer == "fixture_compliance");
+  const EffectFit& best = d.ranked.front();
+  for (const auto& p : best.parameters) REQUIRE(p.value == Approx(3.0).epsilon(0.1));  // mm/kN
+  REQUIRE(best.heldout_after < 0.4 * best.heldout_before);
+}
+
+TEST_CASE("the diagnosis answers none when the data are the base model with noise", "[diagnosis]") {
+  const DiagnosisInput in = input_for(base_tests(), {"fixture_compliance", "sensor_lowpass", "diameter", "rate"}, 11);
+  const Diagnosis d = diagnose(in);
+  REQUIRE(d.answer == "none");
+}
+
+TEST_CASE("a material effect: the surrogate through simulated levels recovers the truth between them", "[diagnosis]") {
+  // A stand-in for simulations: the peak of every test ~ strength_ratio^0.5 (exactly a plane in
+  // ln(feature) over ln(ratio), which the surrogate reproduces), the stiffness untouched.
+  const auto& an = require_effect("anisotropy", "test");
+  auto at = [&](double ratio) {
+    std::map<std::string, Curve> m;
+    for (const auto& [t, c] : base_tests()) {
+      const double peak = *std::max_element(c.force.begin(), c.force.end());
+      const double k = c.force[10] / c.displacement[10];
+      m[t] = brittle(k, peak * std::sqrt(ratio / 0.05));
+    }
+    return m;
+  };
+  DiagnosisInput in = input_for(at(0.035), {"anisotropy", "diameter", "rate"}, 3);
+  in.base = at(0.05);
+  in.base_values["anisotropy"] = {0.05, 0.05};
+  in.levels["anisotropy"] = {{{0.025, 0.05}, at(0.025)}, {{0.05, 0.008}, at(0.05)}};
+  // the observations must be against this base: rebuild them
+  std::map<std::string, double> d;
+  for (const auto& [t, c] : in.base) d[t] = 6e-3;
+  std::map<std::string, SimulatedTest> sim;
+  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
+  in.observations = observations_from_gap_map(
+      gap_map(synthetic_measured(at(0.035), d, SyntheticSpec{10, 0.05, 0.03, 0.002}, 3), sim, in.features), in.default_cv);
+  const Diagnosis dg = diagnose(in);
+  REQUIRE(dg.answer == "anisotropy");
+  REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.035).epsilon(0.1));
+  (void)an;
+}
