@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v, const char* f = "%.4g") { return std::isfinite(v) ? fmt(f, v) : ""; }
+// A value as the reports print it: "" when there is none (NaN), "inf" for no Weibull scatter.
+std::string num(double v, const char* f = "%.4g") { return std::isinf(v) ? "inf" : std::isfinite(v) ? fmt(f, v) : ""; }
 
 std::string quoted(const std::string& s) {
   std::string q = "\"";

@@ -168,7 +168,7 @@ int cmd_gap_selftest(const GapSelftestArgs& a) {
     std::printf("  case %d: truth %s%s -> answer %s (%s)%s\n", k + 1, truth.c_str(),
                 cs.truth ? (" (" + values_text(*cs.truth, cs.values) + ")").c_str() : "", d.answer.c_str(),
                 ok ? "right" : "WRONG",
-                std::isfinite(mag) ? fmt(", magnitude off by %.1f %%", mag).append(fmt(", held out -%.0f %%", fall)).c_str() : "");
+                std::isfinite(mag) ? fmt(", magnitude off by %.1f %%", mag).append(fmt(", held-out misfit %+.0f %%", -fall)).c_str() : "");
     std::fflush(stdout);
   }
   std::ostringstream md;
