@@ -1,10 +1,13 @@
-// stemcut: the command-line program. Subcommands in the spirit of git:
-//   stemcut run FILE [--out DIR] [--rate-check]   run a scenario (a lab test)
-//   stemcut validate [--parameters FILE] [--per-specimen]   the four lab tests vs the rig
-//   stemcut gap FILE --measured DIR                 where the model departs from measured curves
-//   stemcut doe fit TABLE --response COL | doe design pb|bbd|ccd --factors FILE   DOE statistics
-//   stemcut bench [--steps N]                       engine speed, ns per particle-step
-//   stemcut mesh cylinder --diameter D --length L --out FILE   a rod mesh for fixtures
+// stemcut: the command-line program. Subcommands in the spirit of git (README.md lists them with
+// their options; `stemcut SUBCOMMAND --help` prints each one's):
+//   run, validate                       a scenario; the four lab tests with one parameter set
+//   wood                                derive the stem-as-wood bond set on virtual lattice tests
+//   calibrate, sweep, joint             the study's calibration; a factor sweep; joint calibration
+//   gap, gap selftest                   the sim-to-real gap diagnosis; its blind self-test
+//   compare, breakmap                   cutting runs side by side; maps of a cut's broken bonds
+//   doe fit, doe design                 Design-Expert's statistics for any table
+//   bench                               engine speed, ns per particle-step
+//   mesh cylinder, mesh cutter, mesh bench   fixture, tool and bench meshes (OBJ)
 #include <CLI/CLI.hpp>
 
 #include <csignal>

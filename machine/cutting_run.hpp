@@ -42,8 +42,8 @@ struct CuttingSetup {
   double clamp_length = 20e-3;      // m, of the stubble end in the fixture
   double top_clamp_length = 0;      // m, of the free end's tip also held by the fixture (0: the free end is free)
   double clamp_stiffness = 0;       // N/m per clamped sphere (the jaws' pads, sim/clamp.hpp); 0: rigid
-  bool clamp_surface_only = false;
-  bool clamp_locks_rotation = true;  // a rigid clamp also holds its spheres' spin (sim/clamp.hpp)  // the jaws hold the outer ring of spheres only (the bark), the core rides on its bonds
+  bool clamp_surface_only = false;   // the jaws hold the outer ring of spheres only (the bark), the core rides on its bonds
+  bool clamp_locks_rotation = true;  // a rigid clamp also holds its spheres' spin (sim/clamp.hpp)
   double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: the rim point on the line of feed)
   double tilt = 0;                  // rad, of the cutter's axis from the stem's axis, about the feed direction
   double approach_gap = 0.5e-3;     // m, rim to stem surface at the start

@@ -1,8 +1,9 @@
 #pragma once
 // Particles as structure-of-arrays. ParticleModel holds what is constant during a run,
 // ParticleState what the integrator changes. Index = position in the arrays; id = the stable
-// identity a user sees in the output (the arrays are never re-sorted in this version, but all
-// history is keyed by id-ordered index pairs so that a later re-sort stays safe).
+// identity a user sees in the output. The arrays are never re-sorted in this version: the bond
+// table, the contact history and the clamps hold indices, so a re-sort (for locality) would have
+// to remap all of them.
 #include <vector>
 
 #include "sim/types.hpp"

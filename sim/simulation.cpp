@@ -417,8 +417,8 @@ void Simulation::step() {
   });
   // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
   move_walls();
-  // A sphere that jumped more than its own radius in a step has blown up: say so now, before
-  // the neighbour search chases it.
+  // A sphere that moved more than 1000 skins since the last neighbour build (d^2 > 1e6 skin^2)
+  // has blown up: say so now, before the neighbour search chases it.
   if (!(d2max < 1e6 * skin_ * skin_)) check_blow_up(true);
   maybe_rebuild(std::sqrt(d2max));
   // Stage 3: forces at the new positions. The incremental laws use the mid-step velocities,

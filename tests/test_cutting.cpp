@@ -1,5 +1,6 @@
-// (Hidden from the default run, [.]: 30 s until the cutter mesh has compact face triangles;
-// run it with: stemcut_tests "[cutting]".)
+// (Hidden from the default run, [.]: a coupled run of some 30 s on this machine's 2 cores, too
+// long for a unit test; CI covers the cutting bench with the reduced cutting scenario of
+// tests/CMakeLists.txt instead. Run it with: stemcut_tests "[cutting]".)
 // A short coupled cutting run on a thin stem: the cutter, driven through the belt and spinning
 // at 600 rpm, meets the stem as the carriage feeds it: bonds break, the sensor records a
 // resistance, and the cutter slows under load. (Where the bonds break is not checked yet.)
