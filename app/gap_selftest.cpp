@@ -125,7 +125,8 @@ int cmd_gap_selftest(const GapSelftestArgs& a) {
     // The diagnosis, blind: the measured set read back as a user's would be.
     const calibration::MeasuredData measured = calibration::read_measured_data(dir, names);
     std::map<std::string, calibration::SimulatedTest> simulated;
-    for (const auto& [test, cu] : in.base) simulated[test] = {cu.displacement, cu.force, 2, "", NAN};
+    for (const auto& [test, cu] : in.base)  // the exponent as gap.cpp gives it (not a fitted observation)
+      simulated[test] = {cu.displacement, cu.force, stem::find_lab_test(test)->size_exponent, "", NAN};
     const auto rows = calibration::gap_map(measured, simulated, c.features);
     calibration::DiagnosisInput ci = in;
     ci.observations = calibration::observations_from_gap_map(rows, c.default_cv);
@@ -138,7 +139,7 @@ int cmd_gap_selftest(const GapSelftestArgs& a) {
     if (!ok && d.answer_members.size() == 2)
       ok = d.answer_members[0] == truth || d.answer_members[1] == truth;  // a tie of two that names it
     right += ok;
-    confusion[truth][d.answer_members.size() == 2 ? d.answer : d.answer]++;
+    confusion[truth][d.answer]++;
     // The magnitude recovered and the held-out shrink, of the true effect's own fit.
     double mag = NAN, fall = NAN, ev_truth = NAN;
     if (cs.truth)

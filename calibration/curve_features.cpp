@@ -6,6 +6,17 @@
 
 namespace calibration {
 
+std::map<std::string, double> feature_values(const CurveFeatures& f) {
+  return {{"toe", f.toe * 1e3},
+          {"initial_slope", f.initial_slope * 1e-3},
+          {"linear_slope", f.linear_slope * 1e-3},
+          {"peak", f.peak},
+          {"displacement_at_peak", f.displacement_at_peak * 1e3},
+          {"drops", static_cast<double>(f.drops)},
+          {"residual", f.residual},
+          {"energy_to_peak", f.energy_to_peak * 1e3}};
+}
+
 CurveFeatures curve_features(const std::vector<double>& d, const std::vector<double>& f, const CurveFeatureSettings& s) {
   if (d.size() != f.size() || d.size() < 2) throw sim::UserError("a curve needs displacement and force of equal length >= 2");
   CurveFeatures c;

@@ -1,6 +1,8 @@
 #pragma once
 // The features of a force-displacement curve that the gap diagnosis compares (docs/gap.md,
 // "Where the gap lies"), computed the same way on a measured and on a simulated curve.
+#include <map>
+#include <string>
 #include <vector>
 
 namespace calibration {
@@ -20,6 +22,10 @@ struct CurveFeatures {
   int drops = 0;                    // descents of more than drop_fraction x peak from a local maximum
   double residual = 0;              // N: the force at the curve's last point
 };
+
+// The features by name in the gap map's units (mm, N/mm, N, mJ, -): gap_map.hpp's gap_features()
+// less the two that need more than one curve (scatter_cv, diameter_exponent).
+std::map<std::string, double> feature_values(const CurveFeatures& f);
 
 // `displacement` (m) non-decreasing, `force` (N), the same length >= 2.
 CurveFeatures curve_features(const std::vector<double>& displacement, const std::vector<double>& force,

@@ -15,15 +15,7 @@
 namespace calibration {
 
 std::map<std::string, double> curve_feature_values(const Curve& c, const CurveFeatureSettings& s) {
-  const CurveFeatures f = curve_features(c.displacement, c.force, s);
-  return {{"toe", f.toe * 1e3},
-          {"initial_slope", f.initial_slope * 1e-3},
-          {"linear_slope", f.linear_slope * 1e-3},
-          {"peak", f.peak},
-          {"displacement_at_peak", f.displacement_at_peak * 1e3},
-          {"drops", static_cast<double>(f.drops)},
-          {"residual", f.residual},
-          {"energy_to_peak", f.energy_to_peak * 1e3}};
+  return feature_values(curve_features(c.displacement, c.force, s));
 }
 
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv) {

@@ -98,17 +98,9 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         add("energy_to_peak", NAN, c.energy_to_peak * 1e3);
       }
     }
-    const std::map<std::string, double> sim_value = {
-        {"toe", sim.toe * 1e3},
-        {"initial_slope", sim.initial_slope * 1e-3},
-        {"linear_slope", sim.linear_slope * 1e-3},
-        {"peak", sim.peak},
-        {"displacement_at_peak", sim.displacement_at_peak * 1e3},
-        {"drops", static_cast<double>(sim.drops)},
-        {"residual", sim.residual},
-        {"energy_to_peak", sim.energy_to_peak * 1e3},
-        {"scatter_cv", 100 * st.peak_cv},
-        {"diameter_exponent", st.diameter_exponent}};
+    std::map<std::string, double> sim_value = feature_values(sim);
+    sim_value["scatter_cv"] = 100 * st.peak_cv;
+    sim_value["diameter_exponent"] = st.diameter_exponent;
     for (const auto& [feature, unit] : gap_features()) {
       GapRow r;
       r.test = test;
