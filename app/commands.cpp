@@ -243,7 +243,8 @@ int cmd_run(const RunArgs& a) {
     return r.interrupted ? 130 : 0;
   }
   // Quasi-static check: the same scenario at half the loading speed (and twice the ramp time,
-  // so the start is just as gentle) must give a peak within 2 %.
+  // so the start is just as gentle) must give a peak within 2 %. A density-scaled run
+  // (solver.mass_scaling > 1) must also give the true-inertia run's peak within 1 %.
   auto full = run_lab_once(setup, dir + "/speed_full", name + " v", reader.text());
   stem::LabSetup half = setup;
   half.test.speed *= 0.5;
@@ -251,15 +252,39 @@ int cmd_run(const RunArgs& a) {
   auto slow = run_lab_once(half, dir + "/speed_half", name + " v/2", reader.text());
   const double d = pct(slow.curve.peak_force, full.curve.peak_force);
   const double ds = pct(slow.curve.slope, full.curve.slope);
+  const bool scaled = setup.solver.mass_scaling != 1;
+  stem::LabResult unscaled;
+  if (scaled) {
+    stem::LabSetup truth = setup;
+    truth.solver.mass_scaling = 1;
+    unscaled = run_lab_once(truth, dir + "/unscaled", name + " m x1", reader.text());
+  }
+  auto line = [](const char* what, double speed, const stem::LabResult& r) {
+    std::printf("  %-22s speed %.4g m/s: peak %.2f N at %.3f mm, slope %.2f N/mm, time step %.4g s, %.1f s wall\n",
+                what, speed, r.curve.peak_force, r.curve.disp_at_peak * 1e3, r.curve.slope * 1e-3, r.dt,
+                r.wall_seconds);
+  };
   std::printf("\nrate check (%s, %s)\n", a.file.c_str(), stem::lab_test_name(setup.kind));
-  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm, %.1f s wall\n", setup.test.speed,
-              full.curve.peak_force, full.curve.disp_at_peak * 1e3, full.curve.slope * 1e-3, full.wall_seconds);
-  std::printf("  speed %.4g m/s:   peak %.2f N at %.3f mm, slope %.2f N/mm, %.1f s wall\n", half.test.speed,
-              slow.curve.peak_force, slow.curve.disp_at_peak * 1e3, slow.curve.slope * 1e-3, slow.wall_seconds);
-  std::printf("  peak difference %+.2f %% (limit 2 %%), slope difference %+.2f %%: %s\n", d, ds,
-              std::abs(d) < 2.0 ? "QUASI-STATIC" : "NOT quasi-static: lower test.speed");
-  std::printf("outputs in %s/speed_full/ and %s/speed_half/\n", dir.c_str(), dir.c_str());
-  return std::abs(d) < 2.0 ? 0 : 1;
+  char what[64];
+  std::snprintf(what, sizeof what, "mass x %.4g:", setup.solver.mass_scaling);
+  line(what, setup.test.speed, full);
+  line(what, half.test.speed, slow);
+  const bool slow_ok = std::abs(d) < 2.0;
+  std::printf("  peak difference at half speed %+.2f %% (limit 2 %%), slope difference %+.2f %%: %s\n", d, ds,
+              slow_ok ? "QUASI-STATIC" : "NOT quasi-static: lower test.speed");
+  bool scaled_ok = true;
+  if (scaled) {
+    line("true inertia (mass x 1):", setup.test.speed, unscaled);
+    const double du = pct(full.curve.peak_force, unscaled.curve.peak_force);
+    const double dsu = pct(full.curve.slope, unscaled.curve.slope);
+    scaled_ok = std::abs(du) < 1.0;
+    std::printf("  density-scaled against true inertia: peak %+.2f %% (limit 1 %%), slope %+.2f %%, wall %.1f s vs %.1f s: %s\n",
+                du, dsu, full.wall_seconds, unscaled.wall_seconds,
+                scaled_ok ? "SCALING HARMLESS" : "scaling changes the result: lower solver.mass_scaling");
+  }
+  std::printf("outputs in %s/speed_full/ and %s/speed_half/%s\n", dir.c_str(), dir.c_str(),
+              scaled ? (" and " + dir + "/unscaled/").c_str() : "");
+  return slow_ok && scaled_ok ? 0 : 1;
 }
 
 int cmd_mesh_cylinder(const MeshArgs& a) {

@@ -8,6 +8,7 @@
 #include "machine/coupling.hpp"
 #include "machine/cut_pieces.hpp"
 #include "sim/mass_properties.hpp"
+#include "sim/revolution.hpp"
 #include "stem/packing.hpp"
 
 namespace machine {
@@ -94,6 +95,12 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   w.origin = b.cutter_centre;
   w.orientation = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), b.cutter_axis);
   w.external_motion = true;
+  // a cutter without teeth is a body of revolution about its local z: its spin moves no surface
+  const sim::Revolution rev = sim::revolution_about(*S.cutter_mesh, sim::Vec3::UnitZ());
+  if (rev.is_revolution) {
+    w.spin_axis_local = sim::Vec3::UnitZ();
+    w.spin_tolerance = rev.tolerance;
+  }
   const int wi = s.add_wall(std::move(w));
   SeparationWatch watch(s, stubble_held, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
   apply_mesh_masses(b, *S.cutter_mesh, S.parts, S.materials.steel.density,

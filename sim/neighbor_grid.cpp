@@ -52,7 +52,8 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
   }
   for (long c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.resize(n);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  std::vector<int>& fill = fill_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;  // ascending i per cell
 
   for (int i = 0; i < n; ++i) {

@@ -16,7 +16,7 @@ class NeighborGrid {
              std::vector<std::pair<int, int>>& pairs);
 
  private:
-  std::vector<int> cell_start_, cell_items_, cell_of_;
+  std::vector<int> cell_start_, cell_items_, cell_of_, fill_;  // kept between builds: no allocation once warm
 };
 
 // Reference O(N^2) search with the same criterion, for tests.

@@ -73,7 +73,7 @@ void Simulation::read_clamps() {
     if (c.stiffness > 0) continue;  // its springs' reaction, from clamp_springs
     Vec3 sum = Vec3::Zero();
     for (int p : c.particles) {
-      sum += state.f[p] - model.mass[p] * settings.gravity;
+      sum += state.f[p] - model.mass[p] * weight_gravity_;
       if (!external_force.empty()) sum -= external_force[p];
     }
     c.force = sum;
@@ -121,8 +121,33 @@ TimeStepReport Simulation::stable_time_step() const {
   return r;
 }
 
+// Density scaling (docs/engine.md, "Density scaling"): m and I times s for every particle, once;
+// the bonds' and the compliant clamps' dampers keep their ratios (c = 2 zeta sqrt(k m) grows
+// by sqrt(s); the contacts' follow from the masses at each step); gravity acts on the true mass.
+void Simulation::apply_mass_scaling() {
+  const double s = settings.mass_scaling;
+  if (!(s >= 1) || !std::isfinite(s))
+    throw UserError("solver.mass_scaling must be a finite number >= 1 (got " + std::to_string(s) + ")");
+  if (s != 1 && true_mass_factor_ == 1) {
+    for (int p = 0; p < model.size(); ++p) {
+      model.mass[p] *= s;
+      model.inertia[p] *= s;
+      model.inv_mass[p] /= s;  // a held particle's 0 stays 0
+      model.inv_inertia[p] /= s;
+    }
+    const double root = std::sqrt(s);
+    for (auto& c : clamps)
+      for (double& d : c.damping) d *= root;
+    for (auto* c : {&bond_model.c_n, &bond_model.c_t, &bond_model.c_tw, &bond_model.c_b})
+      for (double& d : *c) d *= root;
+    true_mass_factor_ = 1 / s;
+  }
+  weight_gravity_ = settings.gravity * true_mass_factor_;
+}
+
 TimeStepReport Simulation::prepare() {
   materials.finalize();
+  apply_mass_scaling();
   // Every material pair that can touch must have coefficients: the particles' materials among
   // themselves and with every wall's.
   {
@@ -193,12 +218,15 @@ void Simulation::maybe_rebuild(double dmax) {
 }
 
 void Simulation::rebuild() {
+  ++rebuild_count;
   // New pair list; carry the tangential history of pairs that persist (both lists sorted).
-  std::vector<std::pair<int, int>> old_pairs;
+  // The last list becomes the spare and the spare the new one: once warmed up, a rebuild
+  // reuses their storage and allocates nothing (tests/test_allocation.cpp).
+  std::vector<std::pair<int, int>>& old_pairs = spare_pairs_;
   old_pairs.swap(pairs_);
-  std::vector<Vec3> old_hist;
+  std::vector<Vec3>& old_hist = spare_hist_;
   old_hist.swap(pair_hist_);
-  std::vector<std::uint8_t> old_touch;
+  std::vector<std::uint8_t>& old_touch = spare_touch_;
   old_touch.swap(pair_touch_);
   grid_.build(state.x, model.radius, skin_, pairs_);
   const size_t np = pairs_.size();
@@ -223,18 +251,22 @@ void Simulation::rebuild() {
   for (auto [i, j] : pairs_) { ++pair_csr_start_[i + 1]; ++pair_csr_start_[j + 1]; }
   for (int p = 0; p < n; ++p) pair_csr_start_[p + 1] += pair_csr_start_[p];
   pair_csr_.resize(2 * np);
-  std::vector<int> fill(pair_csr_start_.begin(), pair_csr_start_.end() - 1);
+  std::vector<int>& fill = csr_fill_;
+  fill.assign(pair_csr_start_.begin(), pair_csr_start_.end() - 1);
   for (size_t k = 0; k < np; ++k) {
     pair_csr_[fill[pairs_[k].first]++] = static_cast<int>(k);
     pair_csr_[fill[pairs_[k].second]++] = static_cast<int>(k);
   }
   x_at_build_ = state.x;
   // Wall candidate lists: particles within the skin of each wall, history kept by particle.
+  spare_slots_.resize(walls.size());
   for (size_t wi = 0; wi < walls.size(); ++wi) {
     Wall& w = walls[wi];
-    std::vector<WallContactSlot> old;
+    std::vector<WallContactSlot>& old = spare_slots_[wi];
     old.swap(w.slots);
-    std::vector<char> near(n, 0);
+    w.slots.clear();
+    std::vector<char>& near = wall_near_;
+    near.assign(n, 0);
     parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], skin_); });
     size_t b = 0;
     for (int p = 0; p < n; ++p) {

@@ -23,6 +23,11 @@ struct SolverSettings {
   double skin = 0;             // m; 0 = 0.2 x the largest particle radius
   int threads = 0;             // 0 = all cores
   double max_speed = 200;      // m/s; faster means the run blew up
+  // Density scaling for quasi-static runs (docs/engine.md, "Density scaling"): every particle's
+  // mass and moment of inertia times this factor, gravity still on the true mass. The stable
+  // step grows by its square root; inertial forces grow by it, so a run that uses it must pass
+  // the rate check. 1 = the true inertia.
+  double mass_scaling = 1;
   int check_interval = 200;    // steps between blow-up checks
 };
 
@@ -49,6 +54,7 @@ class Simulation {
   std::vector<Vec3> external_force;  // N per particle, constant loads (empty = none)
   std::vector<BondBreakEvent> new_breaks;  // breaks of the last step, in bond order
   std::int64_t total_breaks = 0;
+  std::int64_t rebuild_count = 0;  // neighbour-list builds so far (prepare's included)
 
   // Call once the particles, bonds and walls are in place.
   TimeStepReport prepare();
@@ -63,6 +69,9 @@ class Simulation {
 
   // Stable-step estimate (docs/physics.md, "Stable time step").
   TimeStepReport stable_time_step() const;
+  // The true (unscaled) mass of particle p, kg: model.mass / settings.mass_scaling once
+  // prepare() has applied the scaling.
+  double true_mass(int p) const { return model.mass[p] * true_mass_factor_; }
 
  private:
   void move_walls();
@@ -72,8 +81,9 @@ class Simulation {
   void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();
+  void apply_mass_scaling();
   void reset_force(long p) {
-    state.f[p] = model.mass[p] * settings.gravity;
+    state.f[p] = model.mass[p] * weight_gravity_;
     if (!external_force.empty()) state.f[p] += external_force[p];
     state.t[p].setZero();
   }
@@ -89,7 +99,16 @@ class Simulation {
   std::vector<std::uint8_t> pair_touch_;
   std::vector<int> pair_csr_start_, pair_csr_;
   std::vector<Vec3> x_at_build_;
+  // rebuild()'s spare storage, kept between rebuilds (the last pair list and history, scratch)
+  std::vector<std::pair<int, int>> spare_pairs_;
+  std::vector<Vec3> spare_hist_;
+  std::vector<std::uint8_t> spare_touch_;
+  std::vector<int> csr_fill_;
+  std::vector<std::vector<WallContactSlot>> spare_slots_;
+  std::vector<char> wall_near_;
   double skin_ = 0;
+  double true_mass_factor_ = 1;       // 1 / the mass scaling applied
+  Vec3 weight_gravity_ = Vec3::Zero();  // gravity x true_mass_factor_: the true weight from model.mass
   struct SlotOut { Vec3 f, t, wall_t; };
   std::vector<std::vector<SlotOut>> slot_out_;
 };

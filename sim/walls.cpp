@@ -11,13 +11,29 @@ double PrescribedMotion::factor(double t) const {
   return 0.5 * (1 - std::cos(kPi * s / ramp_time));
 }
 
+// The rotation since the build split into a twist about the wall's axis of revolution (its axis
+// at the build) and a swing of that axis: the twist moves the surface by at most
+// spin_tolerance, the swing by its angle times the reach.
 double Wall::moved_since_build() const {
-  const double rot = 2.0 * std::abs(std::asin(std::min(
-                         1.0, (orientation * orientation_at_build.inverse()).vec().norm())));
+  auto angle = [](const Quat& q) {
+    return 2.0 * std::abs(std::asin(std::min(1.0, q.vec().norm())));
+  };
   const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
                        : kind == WallKind::cylinder ? radius + half_length
                                                     : 0.0;
-  return (origin - origin_at_build).norm() + rot * reach;
+  const Quat q = orientation * orientation_at_build.inverse();
+  const Vec3 axis_local = kind == WallKind::cylinder ? this->axis_local : spin_axis_local;
+  double rotation = angle(q) * reach;
+  if (axis_local.squaredNorm() > 0) {
+    const double tolerance = kind == WallKind::cylinder ? 0.0 : spin_tolerance;
+    const Vec3 a = (orientation_at_build * axis_local).normalized();
+    const Vec3 along = q.vec().dot(a) * a;
+    Quat twist(q.w(), along.x(), along.y(), along.z());
+    twist = twist.norm() > 0 ? twist.normalized() : Quat::Identity();  // a half turn across the axis: no twist
+    const Quat swing = q * twist.inverse();
+    rotation = angle(swing) * reach + std::min(angle(twist) * reach, tolerance);
+  }
+  return (origin - origin_at_build).norm() + rotation;
 }
 
 // Analytic cylinder (rod or tube) of finite length; the end caps are not contact surfaces.

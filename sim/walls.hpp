@@ -49,6 +49,11 @@ struct Wall {
   double radius = 0;                  // cylinder radius, m
   double half_length = 0;             // cylinder half length, m (contacts only within it)
   bool inside = false;                // cylinder: particles inside a tube rather than outside a rod
+  // A body of revolution about spin_axis_local (through the origin; zero: none, or a cylinder's
+  // own axis) whose surface a spin about that axis moves by at most spin_tolerance (m): such a
+  // spin does not count towards the neighbour rebuild (sim/revolution.hpp finds both for a mesh).
+  Vec3 spin_axis_local = Vec3::Zero();
+  double spin_tolerance = 0;
   std::shared_ptr<TriangleMesh> mesh;
   // load cell: what the particles do to the wall in the last step (N, and N m about origin)
   Vec3 force = Vec3::Zero();

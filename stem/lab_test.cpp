@@ -37,7 +37,7 @@ double LabRig::reaction() const {
 
 double LabRig::weight_along() const {
   double m = 0;
-  for (double mi : sim->model.mass) m += mi;
+  for (int p = 0; p < sim->model.size(); ++p) m += sim->true_mass(p);
   return m * sim->settings.gravity.dot(direction);
 }
 
