@@ -117,6 +117,7 @@ void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::str
     csv << "apparent_modulus," << r.modulus << "," << s.reference_modulus << ",Pa," << pct(r.modulus, s.reference_modulus) << "\n";
   csv << "displacement_at_peak," << r.curve.disp_at_peak << ",,m,\n";
   csv << "fractured," << (r.fractured ? 1 : 0) << ",,-,\n";
+  csv << "broken_bonds," << r.breaks << ",,-,\n";
   csv << "wall_time," << r.wall_seconds << ",,s,\n";
 }
 

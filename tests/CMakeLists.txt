@@ -171,6 +171,11 @@ add_test(NAME output.cutting_h5py_reads_layout
 set_tests_properties(cli.cutting_reduced_runs_and_cuts PROPERTIES FIXTURES_SETUP cutting_run)
 set_tests_properties(output.cutting_h5py_reads_layout PROPERTIES FIXTURES_REQUIRED cutting_run
   ENVIRONMENT "EXPECT_PARTS=cutter,frame,rail_left,rail_right,carriage,clamp,driven_pulley,driver_pulley,belt")
+# The reduced runs' results held against stored values (tests/data/stored_results.csv): a change
+# that moves a peak by more than 1 % fails here until the stored value is updated on purpose.
+add_test(NAME regression.reduced_results_match_stored
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stored_results.py ${CMAKE_CURRENT_SOURCE_DIR}/data/stored_results.csv ${PROJECT_BINARY_DIR}/test_out)
+set_tests_properties(regression.reduced_results_match_stored PROPERTIES FIXTURES_REQUIRED "validate_run;cutting_run")
 add_test(NAME cli.compare_reduced_table_findings_resume_and_job_list
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
