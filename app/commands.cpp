@@ -58,7 +58,8 @@ stem::LabResult run_lab_once(const stem::LabSetup& setup, const std::string& out
   auto r = stem::run_lab(setup, opt);
   prog.end_line();
   std::ostringstream m;
-  m << "done: " << r.steps << " steps, " << r.sim_time * 1e3 << " ms simulated, " << r.wall_seconds << " s wall"
+  m << "done: " << r.steps << " steps, " << r.sim_time * 1e3 << " ms simulated, " << r.wall_seconds << " s wall, "
+    << r.rebuilds << " neighbour rebuilds"
     << (r.interrupted ? " (INTERRUPTED)" : "");
   prog.log(m.str());
   return r;
@@ -188,9 +189,9 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
   else
     std::printf("; NOT separated: the free end is still bonded to the stubble");
   std::printf("\n[%s] %d spheres, %ld of %ld bonds broken, slowest cutter %.2f rpm; DEM dt %.3g s x %d sub-steps per "
-              "Bullet step %.3g s; %.1f s wall\n",
+              "Bullet step %.3g s; %ld DEM steps, %ld neighbour rebuilds; %.1f s wall\n",
               name.c_str(), r.particles, r.broken_bonds, r.initial_bonds, r.min_cutter_rpm, r.dem_dt, r.substeps,
-              setup.bench.step, wall);
+              setup.bench.step, r.dem_steps, r.rebuilds, wall);
   for (const auto* f : {&r.stubble_face, &r.free_face})
     std::printf("[%s] %s face: %d columns, Rq %.3f mm, peak-to-valley %.3f mm, mean height %+.3f mm from the cut plane, "
                 "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",

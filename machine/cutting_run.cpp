@@ -215,6 +215,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     if (done) break;
   }
   res.broken_bonds = static_cast<long>(s.total_breaks);
+  res.dem_steps = static_cast<long>(s.step_count);
+  res.rebuilds = static_cast<long>(s.rebuild_count);
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;

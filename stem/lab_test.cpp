@@ -163,6 +163,7 @@ LabResult run_lab(const LabSetup& setup, const RunOptions& opt) {
     if (opt.interrupt && opt.interrupt->load()) { res.interrupted = true; break; }
   }
   res.steps = s.step_count;
+  res.rebuilds = s.rebuild_count;
   res.sim_time = s.time;
   res.breaks = s.total_breaks;
   res.bonds_intact_end = s.bonds.count_intact();

@@ -114,6 +114,7 @@ struct LabResult {
   bool fractured = false;
   bool interrupted = false;
   std::int64_t steps = 0;
+  std::int64_t rebuilds = 0;  // neighbour-list builds
   double dt = 0, sim_time = 0, wall_seconds = 0;
   sim::TimeStepReport time_step;
   SpecimenInfo specimen;

@@ -6,6 +6,7 @@
 
 #include "helpers.hpp"
 #include "machine/cutter_mesh.hpp"
+#include "sim/mesh_io.hpp"
 #include "sim/revolution.hpp"
 
 namespace {
@@ -47,15 +48,23 @@ TEST_CASE("Revolution: a cutter without teeth is one, to a fraction of a microme
   machine::CutterSpec plain;
   const sim::Revolution rev = sim::revolution_about(*machine::make_cutter_mesh(plain), sim::Vec3::UnitZ());
   REQUIRE(rev.is_revolution);
-  // 2 R (1 - cos(pi / n)) with n = ceil(2 pi R / 0.5 mm) = 2514 segments
+  // 2 R (1 - cos(pi / n)) with n = ceil(2 pi R / 0.5 mm) = 2514 segments, plus twice the
+  // rounding allowed per vertex, 1e-6 of the bounding radius (sqrt(R^2 + (t/2)^2))
   const int n = static_cast<int>(std::ceil(2 * sim::kPi * 0.2 / 0.5e-3));
   CHECK(rev.segments == n);
-  CHECK(rev.tolerance == Approx(2 * 0.2 * (1 - std::cos(sim::kPi / n))).epsilon(1e-9));
-  CHECK(rev.tolerance < 0.5e-6);
+  const double rounding = 2e-6 * std::hypot(0.2, 1.5e-3);
+  CHECK(rev.tolerance == Approx(2 * 0.2 * (1 - std::cos(sim::kPi / n)) + rounding).epsilon(1e-9));
+  CHECK(rev.tolerance < 1e-6);  // a hundredth of a skin
   machine::CutterSpec toothed;
   toothed.teeth = 40;
   toothed.tooth_depth = 2e-3;
   CHECK_FALSE(sim::revolution_about(*machine::make_cutter_mesh(toothed), sim::Vec3::UnitZ()).is_revolution);
+  // the shipped cutter files, their coordinates rounded to 1e-9 mm, are bodies of revolution too
+  const auto file = sim::load_mesh("meshes/cutter_d400_t3_bevel25.obj", 1e-3, true);
+  const sim::Revolution from_file = sim::revolution_about(*file, sim::Vec3::UnitZ());
+  CHECK(from_file.is_revolution);
+  CHECK(from_file.segments == n);
+  CHECK(from_file.tolerance < 1e-6);
   // about another axis the plain cutter is no body of revolution
   CHECK_FALSE(sim::revolution_about(*machine::make_cutter_mesh(plain), sim::Vec3::UnitX()).is_revolution);
 }
