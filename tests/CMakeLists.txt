@@ -4,6 +4,9 @@ add_executable(stemcut_tests
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The hidden coupled cutting tests (tests/test_cutting.cpp), some 20 s: label `slow`.
+add_test(NAME slow.cutting_thin_wood_stem COMMAND stemcut_tests "[cutting]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(slow.cutting_thin_wood_stem PROPERTIES LABELS slow)
 
 # The command line end to end: a reduced run, its files read back by independent readers.
 set(TINY_OUT ${PROJECT_BINARY_DIR}/test_out/tiny_bending)

@@ -132,3 +132,29 @@ TEST_CASE("Bond: a rigidly rotating pair carries its tangential force round, wit
   CHECK((b.bs.ft[0] - expected).norm() < 2e-3);
   CHECK(std::abs(b.bs.fn[0]) < 1e-9);  // no spurious stretch
 }
+
+TEST_CASE("Bond: A, I and J are the disk's, by a numerical integration over it (not the code's formula)", "[bond]") {
+  Pair b(params());
+  const double R = b.bm.radius[0];
+  // midpoint rule on a polar grid: A = int dA, I = int y^2 dA (about a diameter), J = int r^2 dA
+  const int nr = 400, nt = 400;
+  double A = 0, I = 0, J = 0;
+  for (int a = 0; a < nr; ++a)
+    for (int c = 0; c < nt; ++c) {
+      const double r = (a + 0.5) * R / nr, th = (c + 0.5) * 2 * sim::kPi / nt;
+      const double dA = r * (R / nr) * (2 * sim::kPi / nt);
+      const double y = r * std::sin(th);
+      A += dA;
+      I += y * y * dA;
+      J += r * r * dA;
+    }
+  CHECK(b.bm.area[0] == Approx(A).epsilon(1e-5));
+  CHECK(b.bm.inertia[0] == Approx(I).epsilon(1e-5));
+  CHECK(b.bm.polar[0] == Approx(J).epsilon(1e-5));
+  // and a pure bending moment breaks the bond at M = sigma_max I / R with that I
+  b.ps.w[1] = {0, 0, 1.0};
+  b.ps.w[0] = {0, 0, -1.0};
+  double s, t;
+  run_to_break(b, s, t);
+  CHECK(b.bs.mt[0].norm() == Approx(2e8 * I / R).epsilon(0.005));
+}

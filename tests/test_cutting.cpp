@@ -1,16 +1,16 @@
-// (Hidden from the default run, [.]: a coupled run of some 30 s on this machine's 2 cores, too
-// long for a unit test; CI covers the cutting bench with the reduced cutting scenario of
-// tests/CMakeLists.txt instead. Run it with: stemcut_tests "[cutting]".)
-// A short coupled cutting run on a thin stem: the cutter, driven through the belt and spinning
-// at 600 rpm, meets the stem as the carriage feeds it: bonds break, the sensor records a
-// resistance, and the cutter slows under load. (Where the bonds break is not checked yet.)
+// (Hidden from the unit tests' default run, [.]: coupled runs of some 10 s each; ctest runs them
+// as slow.cutting_thin_wood_stem, label `slow`: `ctest -L slow`, or `-LE slow` to leave them out.)
+// A short coupled cutting run on a thin stem of the wood set: the cutter, driven through the
+// belt and spinning at 600 rpm, meets the stem as the carriage feeds it: bonds break, the
+// sensor records a resistance, the cutter slows under load, and the free end comes off.
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "machine/cutter_mesh.hpp"
 #include "machine/cutting_run.hpp"
 
-TEST_CASE("A coupled cutting run cuts the stem at the cut plane and the sensor reads the resistance", "[.][machine][cutting]") {
+namespace {
+machine::CuttingSetup thin_wood_stem() {
   machine::CuttingSetup c;
   c.geometry.diameter = 3e-3;  // one ring of 6 round a centre
   c.geometry.rings = {6};
@@ -18,11 +18,15 @@ TEST_CASE("A coupled cutting run cuts the stem at the cut plane and the sensor r
   c.cut_position = 0;
   c.clamp_length = 8e-3;
   c.bench.feed_speed = 3.0;  // m/s: faster than the rig, for a test in seconds
-  c.bond.kn = 9.233e12;  // the derived set (scenarios/parameters/derived.toml)
-  c.bond.ks = 3.298e12;
-  c.bond.sigma_max = 1.506e8;
-  c.bond.tau_max = 1.145e8;
+  // the wood set (scenarios/parameters/wood.toml): along the grain, and the across-grain ratios
+  c.bond.kn = 1.3718e13;
+  c.bond.ks = 4.8994e12;
+  c.bond.sigma_max = 2.1173e8;
+  c.bond.tau_max = 1.0941e7;
   c.bond.disk = 0.5e-3;
+  c.bond.damping_ratio = 0.01;
+  c.bond.grain.kn.ratio = c.bond.grain.ks.ratio = 0.04618;
+  c.bond.grain.sigma.ratio = 0.05898;
   c.approach_gap = 0.3e-3;
   machine::CutterSpec small;  // a 100 mm cutter, coarser: the test's cost is the mesh queries
   small.diameter = 0.1;
@@ -30,6 +34,12 @@ TEST_CASE("A coupled cutting run cuts the stem at the cut plane and the sensor r
   small.max_edge_length = 1e-3;
   c.cutter_mesh = machine::make_cutter_mesh(small);
   c.bench.cutter_inertia = 0.003;  // kg m^2, a 100 mm disk with its shaft
+  return c;
+}
+}  // namespace
+
+TEST_CASE("A coupled cutting run cuts the stem and the sensor reads the resistance", "[.][machine][cutting]") {
+  const machine::CuttingSetup c = thin_wood_stem();
   const machine::CuttingResult r = machine::run_cutting(c);
   INFO("peak " << r.peak_force << " N, broken " << r.broken_bonds << " of " << r.initial_bonds << ", substeps "
                << r.substeps << ", min rpm " << r.min_cutter_rpm);
@@ -40,4 +50,18 @@ TEST_CASE("A coupled cutting run cuts the stem at the cut plane and the sensor r
   CHECK(r.samples.back().travel >= c.geometry.diameter + c.approach_gap);
   // before the stem reaches the cutter, the sensor reads nothing (the carriage is at speed)
   CHECK(std::abs(r.samples.front().sensor_force) < 1.0);
+  CHECK(r.separation_time > 0);  // the free end is off
+}
+
+// Where it breaks, which issue 14 ("the cut at the blade") is to fix: at the blade, not at the
+// clamp's edge 8 mm away. Measured 2026-12-16: both faces 6.7 mm below the cut plane (the
+// stem snaps by the clamp). [!mayfail]: it runs with the slow tests and reports its numbers
+// without failing the suite until the cut is at the blade; then drop the tag.
+TEST_CASE("The thin wood stem parts at the blade, not at the clamp", "[.][machine][cutting][!mayfail]") {
+  const machine::CuttingResult r = machine::run_cutting(thin_wood_stem());
+  INFO("stubble face: height " << r.stubble_face.mean_height * 1e3 << " mm, damage max " << r.stubble_face.damage_max * 1e3
+       << " mm; free face: height " << r.free_face.mean_height * 1e3 << " mm");
+  CHECK(std::abs(r.stubble_face.mean_height) < 2e-3);
+  CHECK(std::abs(r.free_face.mean_height) < 2e-3);
+  CHECK(r.stubble_face.damage_max < 3e-3);
 }
