@@ -1,6 +1,10 @@
 add_executable(stemcut_tests
-  test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp test_energy.cpp
-  test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_mass_scaling.cpp test_spin_rebuild.cpp test_allocation.cpp)
+  test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_beam.cpp
+  test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
+  test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp
+  test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
+  test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_mass_scaling.cpp
+  test_spin_rebuild.cpp test_allocation.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -49,7 +53,7 @@ set_tests_properties(cli.doe_fit_reads_a_crlf_table PROPERTIES PASS_REGULAR_EXPR
 # from its cache (nothing simulated again), and a bad measured file refused before any run.
 set(GAP_OUT ${PROJECT_BINARY_DIR}/test_out/gap)
 add_test(NAME cli.gap_reduced_map
-  COMMAND sh -c "rm -rf ${GAP_OUT} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_OUT} --cache ${GAP_OUT}/cache"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_map_reduced.toml ${GAP_OUT}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_map PROPERTIES FIXTURES_SETUP gap_run
   PASS_REGULAR_EXPRESSION "1/1\\] base done.*The largest gaps.*1/1\\] base already done \\(resumed\\).*wrote")
@@ -59,7 +63,7 @@ set_tests_properties(output.gap_map_reads_back PROPERTIES FIXTURES_REQUIRED gap_
 # Slurm array would, then collected by the same command.
 set(GAP_JL ${PROJECT_BINARY_DIR}/test_out/gap_job_list)
 add_test(NAME cli.gap_job_list_runs_and_collects
-  COMMAND sh -c "rm -rf ${GAP_JL} && mkdir -p ${GAP_JL} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt && test ! -e ${GAP_JL}/gap_map.csv && sh ${GAP_JL}/jobs.txt > /dev/null 2>&1 && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_map_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_JL} --cache ${GAP_JL}/cache --job-list ${GAP_JL}/jobs.txt"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_job_list.sh ${PROJECT_BINARY_DIR}/stemcut ${GAP_JL}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
   PASS_REGULAR_EXPRESSION "1 of 1 validations to do, written to.*The largest gaps.*wrote")
@@ -68,7 +72,7 @@ set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
 # cases: none and two effects), whose verdicts must all be right, and the files read back.
 set(GAP_DIAG ${PROJECT_BINARY_DIR}/test_out/gap_diagnosis)
 add_test(NAME cli.gap_reduced_diagnosis
-  COMMAND sh -c "rm -rf ${GAP_DIAG} && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_DIAG} --cache ${GAP_DIAG}/cache && ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured scenarios/measured/cao2024 --out ${GAP_DIAG} --cache ${GAP_DIAG}/cache"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_reduced.toml ${GAP_DIAG}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_diagnosis PROPERTIES FIXTURES_SETUP gap_diagnosis
   PASS_REGULAR_EXPRESSION "9/9\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
@@ -135,7 +139,7 @@ add_test(NAME cli.doe_fit_table3
 set_tests_properties(cli.doe_fit_table3 PROPERTIES FIXTURES_SETUP doe_run
   PASS_REGULAR_EXPRESSION "ks\\*Rb +1317\\.69.*R\\^2 0\\.9879")
 add_test(NAME output.doe_files_have_table5_names
-  COMMAND /usr/bin/python3 -c "import csv,sys; d=sys.argv[1]; a=[r['source'] for r in csv.DictReader(open(d+'/anova.csv'))]; c=[r['term'] for r in csv.DictReader(open(d+'/coefficients.csv'))]; assert a[:2]==['model','kn'] and 'kn*ks' in a and 'kn^2' in a and a[-3:]==['lack_of_fit','pure_error','total'], a; assert c[0]=='intercept' and 'ks*Rb' in c, c; print('anova.csv', a)"
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doe_names.py
           ${PROJECT_BINARY_DIR}/test_out/doe_table3)
 set_tests_properties(output.doe_files_have_table5_names PROPERTIES FIXTURES_REQUIRED doe_run)
 add_test(NAME cli.doe_missing_response_is_one_clear_error
@@ -161,13 +165,13 @@ add_test(NAME cli.joint_weight_on_unpublished_slope_is_one_clear_error
 
 # stemcut sweep on the reduced bending test: every run, the table, the crossing of the target.
 add_test(NAME cli.sweep_reduced
-  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/sweep && ${PROJECT_BINARY_DIR}/stemcut sweep scenarios/tests/reduced/sweep.toml --out ${PROJECT_BINARY_DIR}/test_out/sweep && grep -q '^| sigma_max | 5e+07 .. 2e+08 | .* | 1.[0-9][0-9], .* | 1.[0-9]*e+08 |' ${PROJECT_BINARY_DIR}/test_out/sweep/report.md && test -s ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.png && test $(grep -c fractured ${PROJECT_BINARY_DIR}/test_out/sweep/sweep.csv) -eq 6"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/sweep
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # A coupled cutting run end to end on the reduced scenario (a thin stem, fast feed): it
 # completes, cuts (bonds break) and writes its tables; a missing cutter mesh is one clear error.
 add_test(NAME cli.cutting_reduced_runs_and_cuts
-  COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/test_out/cutting && mkdir -p ${PROJECT_BINARY_DIR}/test_out/cutting && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/cutting --threads 1 > ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout && grep -q '^status,complete' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && awk -F, '/^broken_bonds/ { exit !($2 > 0) }' ${PROJECT_BINARY_DIR}/test_out/cutting/summary.csv && test $(wc -l < ${PROJECT_BINARY_DIR}/test_out/cutting/curve.csv) -gt 10 && grep -q 'full separation at' ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout && grep -q 'inside the cutter at the end: 0' ${PROJECT_BINARY_DIR}/test_out/cutting/run.log_stdout"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_cutting.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME output.cutting_h5py_reads_layout
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${PROJECT_BINARY_DIR}/test_out/cutting)
@@ -183,17 +187,17 @@ add_test(NAME cli.compare_reduced_table_findings_resume_and_job_list
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.breakmap_draws_the_maps
-  COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut breakmap ${PROJECT_BINARY_DIR}/test_out/cutting/run.h5 --out ${PROJECT_BINARY_DIR}/test_out/cutting/maps && for p in breakmap_stubble breakmap_free breakmap_axial heightmap_stubble heightmap_free; do test -s ${PROJECT_BINARY_DIR}/test_out/cutting/maps/$p.png || exit 1; done"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_breakmap.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.breakmap_draws_the_maps PROPERTIES FIXTURES_REQUIRED cutting_run)
 add_test(NAME output.cutting_h5dump_reads_breaks COMMAND h5dump -H -d /bond_breaks ${PROJECT_BINARY_DIR}/test_out/cutting/run.h5)
 set_tests_properties(output.cutting_h5dump_reads_breaks PROPERTIES FIXTURES_REQUIRED cutting_run
   PASS_REGULAR_EXPRESSION "twist_term")
 add_test(NAME cli.cutting_clamp_grip_surface_holds_the_outer_ring
-  COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/grip_all --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' | grep -q 'the clamp holds 170 spheres (all of the stubble end, rigid)' && ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/grip_surface --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' --set cutting.clamp_grip=surface --set cutting.clamp_stiffness_N_per_m=1e6 | grep -q 'the clamp holds 100 spheres (the outer ring only, compliant, 1e+06 N/m per sphere)'"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_clamp_grip.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out grip
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cutting_top_clamp_holds_the_free_end_too
-  COMMAND sh -c "${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/top_clamp --threads 1 --set 'cutting.max_travel=\"0.05 mm\"' --set 'cutting.top_clamp_length=\"10 mm\"' | grep -q 'the clamp holds 340 spheres (all of the stubble end and of the free end.s last 10 mm, rigid)'"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_clamp_grip.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out top
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cutting_top_clamp_past_the_cut_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'cutting.top_clamp_length': the top clamp must end above the cut plane"
