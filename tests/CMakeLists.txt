@@ -186,6 +186,10 @@ set_tests_properties(regression.reduced_results_match_stored PROPERTIES FIXTURES
 add_test(NAME cli.compare_reduced_table_findings_resume_and_job_list
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME output.paraview_renders_the_reduced_cut
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh ${PROJECT_BINARY_DIR}/test_out/cutting
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(output.paraview_renders_the_reduced_cut PROPERTIES FIXTURES_REQUIRED cutting_run SKIP_RETURN_CODE 77)
 add_test(NAME cli.breakmap_draws_the_maps
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_breakmap.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
