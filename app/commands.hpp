@@ -14,7 +14,10 @@ struct BenchArgs {
   long warmup = 200;
   std::vector<int> threads;
   std::string scenario = "scenarios/bending.toml";
+  bool scale = false;  // stems of 1.7e3 to 1e6 spheres (app/bench_scale.cpp)
+  std::string out;     // --scale: the table as CSV
 };
+int cmd_bench_scale(const BenchArgs& a);
 struct MeshArgs {
   std::string diameter, length, unit = "mm", out;
   int segments = 72;

@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
   c_bench->add_option("--warmup", bench.warmup, "untimed steps first")->check(CLI::NonNegativeNumber);
   c_bench->add_option("--threads", bench.threads, "thread counts to run (default: 1 and all cores)");
   c_bench->add_option("--scenario", bench.scenario, "the stem and rig to step (default: scenarios/bending.toml, from the repository root)");
+  c_bench->add_flag("--scale", bench.scale, "stems of about 1.7e3, 1.3e4, 1e5 and 1e6 spheres: ns per particle-step, memory per sphere, rebuild cost");
+  c_bench->add_option("--out", bench.out, "with --scale: write the table as CSV to this file");
   app::MeshArgs mesh;
   auto* c_mesh = cli.add_subcommand("mesh", "generate a fixture or tool mesh (OBJ)");
   auto* c_cyl = c_mesh->add_subcommand("cylinder", "a closed rod about the y axis, centred at the origin");
@@ -161,7 +163,7 @@ int main(int argc, char** argv) {
     if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }
     if (*c_des) return app::cmd_doe_design(ddes);
-    if (*c_bench) return app::cmd_bench(bench);
+    if (*c_bench) return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
     if (*c_cut) return app::cmd_mesh_cutter(cut);
     if (*c_bmesh) return app::cmd_mesh_bench(bmesh);

@@ -55,6 +55,8 @@ class Simulation {
   std::vector<BondBreakEvent> new_breaks;  // breaks of the last step, in bond order
   std::int64_t total_breaks = 0;
   std::int64_t rebuild_count = 0;  // neighbour-list builds so far (prepare's included)
+  // A neighbour rebuild now, whatever the displacements (for benchmarks: its cost alone).
+  void force_rebuild() { rebuild(); }
 
   // Call once the particles, bonds and walls are in place.
   TimeStepReport prepare();

@@ -1,0 +1,116 @@
+// stemcut bench --scale: the engine's cost against the number of spheres. Stems of the default
+// scenario's packing (cells of ~1.66 mm^2, layers 1.02 mm apart, spheres of 0.5 mm) grown
+// by a factor c in diameter and length, about 1.7e3, 1.3e4, 1e5 and 1e6 spheres; each stepped
+// free (no rig: a rig sized for the 6 mm stem would not fit the others) on 1 and all threads.
+// Prints ns per particle-step, resident memory per sphere, and a forced neighbour rebuild's cost
+// and its share at one rebuild every 100 steps.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <malloc.h>
+#include <unistd.h>
+
+#include "app/commands.hpp"
+#include "app/lab_scenario.hpp"
+#include "app/scenario_reader.hpp"
+#include "stem/lab_test.hpp"
+
+namespace app {
+
+namespace {
+
+// Resident set size of this process, bytes (/proc/self/statm: pages).
+double resident_bytes() {
+  std::ifstream f("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  f >> pages_total >> pages_resident;
+  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+struct Size {
+  int rings;     // an O-grid of rings of 6, 12, ... 6K cells round the centre (0: the default 6, 10)
+  double scale;  // c: diameter and length x c (the diameter then set by the cells' area)
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int cmd_bench_scale(const BenchArgs& a) {
+  ScenarioReader reader(a.scenario);
+  stem::LabSetup base = read_lab_setup(reader);
+  reader.check_all_used();
+  const int default_cells = 1 + 6 + 10;
+  const double cell_area = M_PI * base.geometry.diameter * base.geometry.diameter / 4 / default_cells;  // m^2
+  // c = 1, 2, 3.9, 8.4: 17 c^2 cells per layer (1 + 3K(K+1) with K rings of 6k), 98 c layers
+  const Size sizes[] = {{0, 1.0}, {4, 2.0}, {9, 3.9}, {20, 8.4}};
+  std::vector<int> threads = a.threads;
+  if (threads.empty()) {
+    threads.push_back(1);
+    if (omp_get_num_procs() > 1) threads.push_back(omp_get_num_procs());
+  }
+  std::FILE* csv = nullptr;
+  if (!a.out.empty()) {
+    csv = std::fopen(a.out.c_str(), "w");
+    if (!csv) throw sim::UserError("--out " + a.out + ": cannot write");
+    std::fprintf(csv, "particles,bonds,threads,steps,wall_s,ns_per_particle_step,bytes_per_sphere,rebuild_ns_per_particle,"
+                      "rebuild_share_at_1_per_100_steps\n");
+  }
+  std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
+  std::printf("%10s %9s %7s %6s %9s %14s %12s %14s %14s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
+              "ns/particle-step", "bytes/sphere", "rebuild ns/p", "rebuild share");
+  for (const Size& z : sizes) {
+    stem::LabSetup setup = base;
+    if (z.rings > 0) {
+      setup.geometry.rings.clear();
+      int cells = 1;
+      for (int k = 1; k <= z.rings; ++k) {
+        setup.geometry.rings.push_back(6 * k);
+        cells += 6 * k;
+      }
+      setup.geometry.diameter = 2 * std::sqrt(cells * cell_area / M_PI);
+      setup.geometry.length = base.geometry.length * z.scale;
+    }
+    for (int t : threads) {
+      setup.solver.threads = t;
+      malloc_trim(0);  // what the last configuration freed goes back first
+      const double rss0 = resident_bytes();
+      stem::LabRig rig = stem::start_stem_rig(setup);
+      sim::Simulation& s = *rig.sim;
+      s.prepare();
+      const int n = s.model.size();
+      // some 2e7 particle-steps per configuration, at least 20 steps
+      const long steps = std::max(20L, std::lround(2e7 / n));
+      for (long k = 0; k < std::max(2L, steps / 10); ++k) s.step();
+      const double bytes = (resident_bytes() - rss0) / n;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k) s.step();
+      const double wall = seconds_since(t0);
+      const double ns = wall / (static_cast<double>(steps) * n) * 1e9;
+      const auto t1 = std::chrono::steady_clock::now();
+      const int rebuilds = 3;
+      for (int k = 0; k < rebuilds; ++k) s.force_rebuild();
+      const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
+      const double share = rebuild_ns / (rebuild_ns + 100 * ns);
+      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %12.0f %14.1f %13.1f %%\n", n, s.bond_model.size(), t, steps, wall, ns, bytes,
+                  rebuild_ns, 100 * share);
+      std::fflush(stdout);
+      if (csv)
+        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.2f,%.5f\n", n, s.bond_model.size(), t, steps, wall, ns, bytes,
+                     rebuild_ns, share);
+    }
+  }
+  if (csv) {
+    std::fclose(csv);
+    std::printf("wrote %s\n", a.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace app
