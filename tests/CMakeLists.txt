@@ -163,6 +163,14 @@ add_test(NAME cli.joint_weight_on_unpublished_slope_is_one_clear_error
           ${PROJECT_BINARY_DIR}/stemcut joint ${CMAKE_CURRENT_SOURCE_DIR}/data/joint_bad_weight.toml --out ${PROJECT_BINARY_DIR}/test_out/joint_bad
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Sweeps on real schedulers: the reduced calibration's job list as a Slurm job array on a
+# single-node Slurm in a private network namespace, and under GNU parallel, both collected by
+# `stemcut calibrate` (skipped where Slurm, parallel or a namespace is not available).
+add_test(NAME cli.job_list_on_slurm_and_gnu_parallel
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_job_array.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/slurm
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.job_list_on_slurm_and_gnu_parallel PROPERTIES SKIP_RETURN_CODE 77)
+
 # stemcut sweep on the reduced bending test: every run, the table, the crossing of the target.
 add_test(NAME cli.sweep_reduced
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/sweep

@@ -5,7 +5,7 @@
 set -eu
 run="$1"
 for tool in pvpython xvfb-run; do
-  command -v "$tool" > /dev/null || { echo "SKIPPED: $tool is not installed (bash scripts/setup.sh --with-paraview installs it)"; exit 77; }
+  command -v "$tool" > /dev/null || { echo "SKIPPED: $tool is not installed (bash scripts/setup.sh --with-test-tools installs it)"; exit 77; }
 done
 rm -rf "$run/paraview"
 xvfb-run -a pvpython scripts/paraview_view.py "$run" --check > "$run/paraview.log" 2>&1 || { cat "$run/paraview.log"; exit 1; }
