@@ -72,7 +72,8 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   SpecimenInfo info;
   info.stem_mass = mat.stem.density * v_stem;
   // "bulk": every sphere's density is its tissue's x (the solid's volume / the spheres')
-  auto sphere_density = [&](double rho) { return mat.mass_from_bulk ? rho * v_stem / p.sphere_volume() : rho; };
+  const double v_spheres = p.sphere_volume();  // once: per sphere it made the build O(N^2)
+  auto sphere_density = [&](double rho) { return mat.mass_from_bulk ? rho * v_stem / v_spheres : rho; };
   info.particle_density = sphere_density(mat.stem.density);
   info.z_min = 1e300;
   info.z_max = -1e300;
