@@ -25,7 +25,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 if [ "$WITH_TEST_TOOLS" = 1 ]; then
   tools_missing=0
-  for t in pvpython xvfb-run slurmctld slurmd sbatch parallel; do command -v "$t" > /dev/null || tools_missing=1; done
+  for t in pvpython Xvfb slurmctld slurmd sbatch parallel; do command -v "$t" > /dev/null || tools_missing=1; done
   if [ "$tools_missing" = 1 ]; then
     echo "[setup] installing the test tools: ParaView's Python, Xvfb, Slurm, GNU parallel"
     SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"

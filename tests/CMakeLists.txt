@@ -7,7 +7,9 @@ add_executable(stemcut_tests
   test_spin_rebuild.cpp test_allocation.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_app stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
-catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# --warn NoTests: a ctest entry whose name matches no test case fails instead of passing empty
+# (a ';' in a test case's name splits it into two such entries: keep ';' out of the names).
+catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests)
 # The hidden coupled cutting tests (tests/test_cutting.cpp), some 20 s: label `slow`.
 add_test(NAME slow.cutting_thin_wood_stem COMMAND stemcut_tests "[cutting]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slow.cutting_thin_wood_stem PROPERTIES LABELS slow)

@@ -45,7 +45,7 @@ TEST_CASE("Cutter mesh: closed, outward, and its volume is the disc's less the b
   CHECK(longest <= 8e-3);  // the bevel's slant (6.98 mm) is the longest there
 }
 
-TEST_CASE("Cutter mesh: a double bevel is symmetric; teeth cut the rim and leave the body", "[machine][cutter]") {
+TEST_CASE("Cutter mesh: a double bevel is symmetric, teeth cut the rim and leave the body", "[machine][cutter]") {
   machine::CutterSpec s;
   s.double_bevel = true;
   s.teeth = 40;
@@ -91,7 +91,7 @@ TEST_CASE("The committed cutter mesh loads through assimp as a closed solid of t
   CHECK(sim::enclosed_volume(*m) == Approx(sim::enclosed_volume(*g)).epsilon(1e-6));  // assimp reads floats
 }
 
-TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the stem; tilt turns the axis", "[cutter][cutting]") {
+TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the stem, and tilt turns the axis", "[cutter][cutting]") {
   machine::CuttingSetup s;
   s.geometry.diameter = 6e-3;
   s.cut_position = -20e-3;

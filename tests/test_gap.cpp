@@ -114,7 +114,7 @@ TEST_CASE("Measured data: each defect is one error naming the file, the line and
                     Catch::Contains("1.csv:4: column 'displacement_mm': 0.1 goes back"));
 }
 
-TEST_CASE("Gap map: relative error and z of the peak against three specimens; the exponent against the fit", "[gap]") {
+TEST_CASE("Gap map: relative error and z of the peak against three specimens, and the exponent against the fit", "[gap]") {
   const auto dir = write_dir("map", "test,specimen,diameter_mm,peak_N\nshear_fracture,1,5.5,90\n"
                                     "shear_fracture,2,6.0,100\nshear_fracture,3,6.5,110\n");
   const auto m = calibration::read_measured_data(dir, kTests);

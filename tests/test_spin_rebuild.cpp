@@ -44,7 +44,7 @@ std::int64_t rebuilds_while_spinning(const machine::CutterSpec& spec, double fee
 
 }  // namespace
 
-TEST_CASE("Revolution: a cutter without teeth is one, to a fraction of a micrometre; a toothed one is not", "[machine][spin]") {
+TEST_CASE("Revolution: a cutter without teeth is one, to a fraction of a micrometre, and a toothed one is not", "[machine][spin]") {
   machine::CutterSpec plain;
   const sim::Revolution rev = sim::revolution_about(*machine::make_cutter_mesh(plain), sim::Vec3::UnitZ());
   REQUIRE(rev.is_revolution);
@@ -69,7 +69,7 @@ TEST_CASE("Revolution: a cutter without teeth is one, to a fraction of a microme
   CHECK_FALSE(sim::revolution_about(*machine::make_cutter_mesh(plain), sim::Vec3::UnitX()).is_revolution);
 }
 
-TEST_CASE("A spinning cutter with no feed causes no rebuild; teeth or a feed do", "[machine][spin]") {
+TEST_CASE("A spinning cutter with no feed causes no rebuild, but teeth or a feed do", "[machine][spin]") {
   machine::CutterSpec plain;
   // 2000 steps of 0.1 us at 600 rpm: 0.0126 rad, the rim moves 2.5 mm, 25 skins of 0.1 mm
   CHECK(rebuilds_while_spinning(plain, 0.0, 2000) == 0);
