@@ -89,12 +89,6 @@ BendingTarget read_bending_target(ScenarioReader& r) {
   return t;
 }
 
-std::string fmt(const char* format, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
-
 std::string self_exe() {
   // Resolved once: if the file is replaced while a calibration runs (a rebuild),
   // /proc/self/exe then names the old, deleted file.

@@ -10,6 +10,7 @@
 
 #include <toml++/toml.h>
 
+#include "app/format.hpp"  // fmt, pct: the reports' number formats
 #include "app/scenario_reader.hpp"
 #include "calibration/job_queue.hpp"
 
@@ -39,9 +40,6 @@ struct BendingTarget {
   double peak = 0, slope = 0, modulus = 0;  // N, N/m, Pa
 };
 BendingTarget read_bending_target(ScenarioReader& r);
-
-// printf-formats one number ("%.2f"), for the reports.
-std::string fmt(const char* format, double v);
 
 // This program's own path, for the child runs (survives a rebuild during a calibration).
 std::string self_exe();

@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "app/format.hpp"
 #include "stem/lab_registry.hpp"
 #include "machine/bench_parts.hpp"
 #include "machine/cutter_mesh.hpp"
@@ -32,7 +33,6 @@ namespace {
 std::atomic<bool> g_interrupt{false};
 void on_signal(int) { g_interrupt = true; }
 
-double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
 // --unit of the mesh generators: the length unit of the file's coordinates
 double option_length_unit(const std::string& unit) {
   try {

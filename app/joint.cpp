@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/format.hpp"
 #include "app/calibration_runs.hpp"
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"
@@ -106,8 +107,6 @@ bool validate_points(const Settings& S, const BatchArgs& a, std::vector<Point>& 
   }
   return true;
 }
-
-double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
 
 // The study's errors (targets.csv: source_error_pct per test and quantity), in %.
 std::map<std::string, double> read_study_errors(const std::string& path) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/format.hpp"
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"
 #include "app/lab_run.hpp"
@@ -20,8 +21,6 @@
 namespace app {
 
 namespace {
-
-double pct(double sim, double ref) { return 100.0 * (sim - ref) / ref; }
 
 struct SpecimenRun {
   int number = 0;
@@ -44,12 +43,6 @@ struct TestRow {
 // model's neck length is scaled by length / this (docs/validation.md).
 constexpr double kNominalTensionLength = 100e-3;  // m
 
-std::string fmt(double v, int prec = 2) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
 std::string signed_pct(double v) {
   if (!std::isfinite(v)) return "n/a";
   char b[64];
@@ -171,11 +164,11 @@ int cmd_validate(const ValidateArgs& a) {
     const auto& r = t.nominal;
     const double ref_slope = reference_slope(t.setup);
     const double slope_err = ref_slope > 0 ? pct(r.curve.slope, ref_slope) : NAN;
-    const std::string phys = fmt(t.physical.mean) + (t.physical.sd > 0 ? " +- " + fmt(t.physical.sd) : " (sd n/a)");
-    md << "| " << stem::lab_test_name(t.setup.kind) << " | " << phys << " | " << fmt(r.curve.peak_force) << " | "
-       << signed_pct(pct(r.curve.peak_force, t.physical.mean)) << " | " << fmt(r.curve.slope * 1e-3) << " | "
+    const std::string phys = fixed(t.physical.mean) + (t.physical.sd > 0 ? " +- " + fixed(t.physical.sd) : " (sd n/a)");
+    md << "| " << stem::lab_test_name(t.setup.kind) << " | " << phys << " | " << fixed(r.curve.peak_force) << " | "
+       << signed_pct(pct(r.curve.peak_force, t.physical.mean)) << " | " << fixed(r.curve.slope * 1e-3) << " | "
        << (ref_slope > 0 ? signed_pct(slope_err) : "n/a (physical slope not published)") << " | "
-       << fmt(r.curve.disp_at_peak * 1e3, 3) << " | " << (r.fractured ? "yes" : "no") << " | " << fmt(r.wall_seconds, 1)
+       << fixed(r.curve.disp_at_peak * 1e3, 3) << " | " << (r.fractured ? "yes" : "no") << " | " << fixed(r.wall_seconds, 1)
        << " |\n";
     csv << stem::lab_test_name(t.setup.kind) << "," << t.physical.mean << "," << t.physical.sd << "," << r.curve.peak_force
         << "," << pct(r.curve.peak_force, t.physical.mean) << "," << r.curve.slope * 1e-3 << ","
@@ -211,16 +204,16 @@ int cmd_validate(const ValidateArgs& a) {
       }
       const Stats P = stats(fp), S = stats(fs);
       const double rp = correlation(d, fp), rs = correlation(d, fs), rp2 = correlation(d2, fp), rs2 = correlation(d2, fs);
-      md << "| " << stem::lab_test_name(t.setup.kind) << " | " << P.n << " | " << fmt(P.mean) << " +- " << fmt(P.sd)
-         << " | " << fmt(S.mean) << " +- " << fmt(S.sd) << " | " << fmt(rp, 3) << " | " << fmt(rs, 3) << " | "
-         << fmt(rp2, 3) << " | " << fmt(rs2, 3) << " |\n";
+      md << "| " << stem::lab_test_name(t.setup.kind) << " | " << P.n << " | " << fixed(P.mean) << " +- " << fixed(P.sd)
+         << " | " << fixed(S.mean) << " +- " << fixed(S.sd) << " | " << fixed(rp, 3) << " | " << fixed(rs, 3) << " | "
+         << fixed(rp2, 3) << " | " << fixed(rs2, 3) << " |\n";
       dist << stem::lab_test_name(t.setup.kind) << "," << P.n << "," << P.mean << "," << P.sd << "," << S.mean << ","
            << S.sd << "," << rp << "," << rs << "," << rp2 << "," << rs2 << "\n";
     }
     md << "\nBending has no per-specimen data in the study (its specimens' diameters are not published); it runs "
           "on the nominal stem only.\n";
   }
-  md << "\nTotal wall time: " << fmt(wall, 1) << " s. Plots: ";
+  md << "\nTotal wall time: " << fixed(wall, 1) << " s. Plots: ";
   for (const auto& t : tests) md << "[" << t.name << "](" << t.name << ".png) ";
   md << "\n";
   std::ofstream(a.out + "/validation.md") << md.str();
