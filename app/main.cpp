@@ -163,7 +163,13 @@ int main(int argc, char** argv) {
     if (*c_cal) return app::cmd_calibrate(cal);
     if (*c_fit) { dfit.target_set = o_target->count() > 0; return app::cmd_doe_fit(dfit); }
     if (*c_des) return app::cmd_doe_design(ddes);
-    if (*c_bench) return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);
+    if (*c_bench) {
+      // --scale sets its own step counts (some 2e7 particle-steps per size): say so, not ignore them
+      if (bench.scale && (c_bench->count("--steps") > 0 || c_bench->count("--warmup") > 0))
+        throw sim::UserError("bench --scale: --steps and --warmup do not apply (each size runs about 2e7 particle-steps)");
+      if (!bench.scale && !bench.out.empty()) throw sim::UserError("bench --out: only with --scale");
+      return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);
+    }
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);
     if (*c_cut) return app::cmd_mesh_cutter(cut);
     if (*c_bmesh) return app::cmd_mesh_bench(bmesh);
