@@ -18,6 +18,8 @@ int BondModel::add(int a, int b, const BondParams& p) {
   tau_max.push_back(p.tau_max);
   radius.push_back(p.radius);
   grain_angle.push_back(p.grain_angle);
+  softening.push_back(p.softening);
+  if (p.softening > 1) softens = true;
   const double r2 = p.radius * p.radius;
   area.push_back(kPi * r2);             // A = pi R_B^2
   inertia.push_back(kPi * r2 * r2 / 4);  // I = pi R_B^4 / 4 (bending)
@@ -99,6 +101,7 @@ void BondState::init(const BondModel& m, const ParticleState& s) {
   torque_j.assign(nb, Vec3::Zero());
   sigma.assign(nb, 0.f);
   tau.assign(nb, 0.f);
+  if (m.softens) damage.assign(nb, 0.0); else damage.clear();
 }
 
 int BondState::count_intact() const {
@@ -149,6 +152,9 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
   float* __restrict ta = b.tau.data();
   std::uint8_t* __restrict intact = b.intact.data();
   const bool damped = !m.c_n.empty();
+  const bool softens = m.softens;
+  const double* __restrict lambda = m.softening.data();
+  double* __restrict damage = b.damage.data();
   parallel_for(nb, [&](long k) {
     if (!intact[k]) return;
     const int i = bi[k], j = bj[k];
@@ -189,10 +195,25 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
     const double t_shear = f_t.norm() * inv_area[k], t_twist = std::abs(m_n) * rb_J[k];
     const double sigma = s_pull + s_bend;
     const double tau = t_shear + t_twist;
-    sig[k] = static_cast<float>(sigma);
-    ta[k] = static_cast<float>(tau);
     const double rs = sigma * inv_smax[k], rt = tau * inv_tmax[k];
-    if (rs > 1.0 || rt > 1.0) {
+    // Brittle: broken once sigma > sigma_max or tau > tau_max. Softening (docs/physics.md,
+    // "Bond softening"): with r = max(sigma / sigma_max, tau / tau_max) on the elastic
+    // (undamaged) stresses, the carried stress follows the strength down a line to zero at
+    // r = lambda: (1 - D) r = (lambda - r) / (lambda - 1), so D = 1 - (lambda - r) / ((lambda - 1) r);
+    // D only grows (unloading and reloading go along the secant), the bond breaks at r >= lambda.
+    double keep = 1.0;
+    bool breaks;
+    if (softens && lambda[k] > 1.0) {
+      const double r = std::max(rs, rt), lam = lambda[k];
+      breaks = r >= lam;
+      if (!breaks && r > 1.0) damage[k] = std::max(damage[k], 1.0 - (lam - r) / ((lam - 1.0) * r));
+      keep = 1.0 - damage[k];
+    } else {
+      breaks = rs > 1.0 || rt > 1.0;
+    }
+    sig[k] = static_cast<float>(keep * sigma);
+    ta[k] = static_cast<float>(keep * tau);
+    if (breaks) {
       intact[k] = 0;
       force_j[k].setZero();
       torque_i[k].setZero();
@@ -215,6 +236,10 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
       F -= m.c_n[k] * vn * nm + m.c_t[k] * vt;
       M -= m.c_tw[k] * wn * nm + m.c_b[k] * wt;
     }
+    if (keep != 1.0) {  // a damaged bond: its springs and dashpots at (1 - D)
+      F *= keep;
+      M *= keep;
+    }
     const Vec3 arm = half * n.cross(F);
     force_j[k] = F;
     torque_j[k] = M - arm;   // (-half n) x F
@@ -231,10 +256,11 @@ double bond_energy(const BondModel& m, const BondState& b) {
   double e = 0;
   for (int k = 0; k < m.size(); ++k) {
     if (!b.intact[k]) continue;
-    e += b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area[k]) +
+    const double keep = b.damage.empty() ? 1.0 : 1.0 - b.damage[k];
+    e += keep * (b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area[k]) +
          b.ft[k].squaredNorm() / (2 * m.ks[k] * m.area[k]) +
          b.mn[k] * b.mn[k] / (2 * m.ks[k] * m.polar[k]) +
-         b.mt[k].squaredNorm() / (2 * m.kn[k] * m.inertia[k]);
+         b.mt[k].squaredNorm() / (2 * m.kn[k] * m.inertia[k]));
   }
   return e;
 }

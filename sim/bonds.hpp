@@ -21,12 +21,19 @@ struct BondParams {
   // pi/2 = across it). The engine only carries it to the output and the break events; the
   // caller that knows the grain sets the properties above from it (stem/grain.hpp).
   double grain_angle = 0;
+  // Softening (docs/physics.md, "Bond softening"): the ratio lambda = delta_u / delta_0 of the
+  // opening at which the bond is fully broken to the opening at which it reaches its strength.
+  // 1 = brittle (the bond snaps at its strength, Potyondy & Cundall 2004); lambda > 1 = linear
+  // softening from the strength down to zero, the fracture energy x lambda.
+  double softening = 1;
 };
 
 struct BondModel {
   std::vector<int> i, j;                 // particle indices, i < j
   std::vector<double> kn, ks, sigma_max, tau_max, radius;
   std::vector<double> grain_angle;       // rad, BondParams::grain_angle
+  std::vector<double> softening;         // lambda, BondParams::softening (>= 1)
+  bool softens = false;                  // any bond with lambda > 1 (else the brittle path)
   std::vector<double> area, inertia, polar;  // A, I, J
   // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau)
   std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
@@ -69,6 +76,9 @@ struct BondState {
   std::vector<Vec3> mt;     // bending moment on j, N m
   std::vector<Vec3> n;      // unit normal i -> j at the last step
   std::vector<std::uint8_t> intact;
+  // Damage D in [0, 1) of a softening bond (0 while it has never passed its strength): it
+  // carries (1 - D) x its elastic forces. Never decreases. Empty when no bond softens.
+  std::vector<double> damage;
   // Per-step outputs of the bond stage, gathered per particle afterwards.
   std::vector<Vec3> force_j, torque_i, torque_j;
   std::vector<float> sigma, tau;  // current stresses, Pa (for output)
@@ -89,7 +99,7 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
                   std::vector<BondBreakEvent>& events);
-// Elastic energy stored in the intact bonds, J.
+// Elastic energy stored in the intact bonds, J (a damaged bond stores (1 - D) x its elastic energy).
 double bond_energy(const BondModel& m, const BondState& b);
 
 }  // namespace sim
