@@ -52,9 +52,14 @@ std::vector<LibraryEntry> make_library() {
        EffectKind::material, EffectScope::shared,
        {param("weibull_shape", "-", 1, 3, 20, Coordinate::inverse, NAN,
               {"tissue.xylem.weibull_shape", "tissue.phloem.weibull_shape", "tissue.pith.weibull_shape"})}});
-  add({"softening", "post-peak toughness: a bond that softens over a stated opening instead of snapping", "",
-       EffectKind::material, EffectScope::shared, {}},
-      false, "not built yet: the bond law (sim/bonds.cpp) snaps at its strength and has no softening branch");
+  add({"softening", "post-peak toughness: every bond softens linearly from its strength to zero over lambda x its "
+       "break opening instead of snapping (sim/bonds.hpp), its fracture energy x lambda",
+       "wood's mode I fracture toughness for a split along the grain (TL, RL), 0.2 to 0.5 MPa m^0.5 (USDA Wood "
+       "Handbook FPL-GTR-190, ch. 5, fracture toughness), is G = K^2 / E' of about 100 to 400 J/m^2 against the "
+       "across-grain bond's snap energy sigma_T^2 / (2 k_T) = 123 J/m^2 (the wood set): lambda 1 to 3, widened to 4; "
+       "the fibre bonds, whose cross-grain fracture energy is higher, would take more",
+       EffectKind::material, EffectScope::shared,
+       {param("opening_ratio", "-", 1, 1, 4, Coordinate::linear, NAN, {"bond.softening_ratio"})}});
   add({"diameter", "specimens thicker or thinner than nominal: the model scaled whole, F x s^n, displacement x s",
        "table7's diameters lie within -7 % and +6 % of their means (5.53 to 6.36 mm): s from 0.9 to 1.1",
        EffectKind::transform, EffectScope::shared, {param("scale", "-", 1, 0.9, 1.1, Coordinate::linear, 1)}});

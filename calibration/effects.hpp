@@ -39,8 +39,8 @@ struct EffectInfo {
   std::vector<EffectParameter> parameters;
 };
 
-// The library, in the order docs/gap.md lists it; `softening` is named but not yet available
-// (available = false): the bond law has no softening branch.
+// The library, in the order docs/gap.md lists it. An entry may be named but not available
+// (available = false, why_not says why): naming it is then one clear error.
 struct LibraryEntry {
   EffectInfo info;
   bool available;

@@ -236,8 +236,11 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
       F -= m.c_n[k] * vn * nm + m.c_t[k] * vt;
       M -= m.c_tw[k] * wn * nm + m.c_b[k] * wt;
     }
-    if (keep != 1.0) {  // a damaged bond: its springs and dashpots at (1 - D)
-      F *= keep;
+    if (keep != 1.0) {
+      // A damaged bond carries (1 - D) of its springs and dashpots, except an elastic normal
+      // compression: a crack closes and passes compression on (unilateral damage).
+      const double closed = f_n > 0 ? f_n : 0.0;
+      F = keep * (F - closed * n) + closed * n;
       M *= keep;
     }
     const Vec3 arm = half * n.cross(F);
@@ -257,8 +260,8 @@ double bond_energy(const BondModel& m, const BondState& b) {
   for (int k = 0; k < m.size(); ++k) {
     if (!b.intact[k]) continue;
     const double keep = b.damage.empty() ? 1.0 : 1.0 - b.damage[k];
-    e += keep * (b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area[k]) +
-         b.ft[k].squaredNorm() / (2 * m.ks[k] * m.area[k]) +
+    const double normal = b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area[k]);
+    e += (b.fn[k] > 0 ? normal : keep * normal) + keep * (b.ft[k].squaredNorm() / (2 * m.ks[k] * m.area[k]) +
          b.mn[k] * b.mn[k] / (2 * m.ks[k] * m.polar[k]) +
          b.mt[k].squaredNorm() / (2 * m.kn[k] * m.inertia[k]));
   }

@@ -77,7 +77,8 @@ struct BondState {
   std::vector<Vec3> n;      // unit normal i -> j at the last step
   std::vector<std::uint8_t> intact;
   // Damage D in [0, 1) of a softening bond (0 while it has never passed its strength): it
-  // carries (1 - D) x its elastic forces. Never decreases. Empty when no bond softens.
+  // carries (1 - D) x its elastic forces and moments (but the whole of a normal compression:
+  // the crack closes). Never decreases. Empty when no bond softens.
   std::vector<double> damage;
   // Per-step outputs of the bond stage, gathered per particle afterwards.
   std::vector<Vec3> force_j, torque_i, torque_j;
@@ -99,7 +100,8 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
                   std::vector<BondBreakEvent>& events);
-// Elastic energy stored in the intact bonds, J (a damaged bond stores (1 - D) x its elastic energy).
+// Elastic energy stored in the intact bonds, J (a damaged bond: (1 - D) x its elastic energy,
+// but the whole of an elastic normal compression).
 double bond_energy(const BondModel& m, const BondState& b);
 
 }  // namespace sim

@@ -99,6 +99,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
         sim::BondParams q{g.kn.at(bond.kn, theta) * f.kn, g.ks.at(bond.ks, theta) * f.ks,
                           g.sigma.at(bond.sigma_max, theta) * f.sigma, g.tau.at(bond.tau_max, theta) * f.tau,
                           g.disk.at(bond.disk_radius(s.model.radius[a], s.model.radius[b]), theta), theta};
+        q.softening = bond.softening;
         // scatter with the wider spread of the two tissues (the smaller Weibull shape)
         double m = sa.weibull_shape > 0 ? sa.weibull_shape : sb.weibull_shape;
         if (sb.weibull_shape > 0) m = std::min(m, sb.weibull_shape);

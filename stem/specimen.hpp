@@ -24,6 +24,11 @@ struct BondSpec {
   double disk = 0;                  // m (absolute) or - (scale)
   double contact_radius_factor = 1.6;  // bond if distance < factor (r_i + r_j)
   double damping_ratio = 0;         // viscous bond damping zeta (sim::BondModel::set_damping)
+  // softening ratio lambda = delta_u / delta_0 of every bond (sim::BondParams::softening): 1 =
+  // brittle. Kept on a finer packing: its bonds then soften over the same fraction of their
+  // break stretch (so the fracture energy per bond area scales with the sphere radius, as the
+  // snap energy already does: docs/parameters.md, "Finer packings").
+  double softening = 1;
   // The particle radius these values belong to (m; 0 = the packing's own). A packing of
   // spheres of radius r gets k_n, k_s x (reference_radius / r) and an absolute disk radius
   // x (r / reference_radius), strengths unchanged: a geometrically similar bonded lattice

@@ -15,7 +15,7 @@ assert list(rows[0].keys()) == ["rank", "effect", "parameters", "interval", "mis
                                 "heldout_before", "heldout_after", "evidence", "verdict"], rows[0].keys()
 answer, ranked = rows[0], [r for r in rows[1:] if r["rank"] not in ("pair",)]
 assert answer["rank"] == "answer", answer
-library = ["anisotropy", "phloem", "strength_scatter", "diameter", "fixture_compliance", "seating_toe", "sensor_lowpass", "rate"]
+library = ["anisotropy", "phloem", "strength_scatter", "softening", "diameter", "fixture_compliance", "seating_toe", "sensor_lowpass", "rate"]
 assert sorted(r["effect"] for r in ranked) == sorted(library), [r["effect"] for r in ranked]
 assert [int(r["rank"]) for r in ranked] == list(range(1, len(library) + 1))
 ev = [float(r["evidence"]) for r in ranked]

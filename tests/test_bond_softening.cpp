@@ -1,7 +1,8 @@
 // Bond softening against its closed form (docs/physics.md, "Bond softening"): a bond pulled at
 // an imposed speed follows F = k_n A delta up to F_0 = sigma_max A at delta_0 = sigma_max / k_n,
 // then F = F_0 (lambda delta_0 - delta) / ((lambda - 1) delta_0) down to zero at lambda delta_0,
-// and the work to break it is F_0 lambda delta_0 / 2. Unloading goes along the secant.
+// and the work to break it is F_0 lambda delta_0 / 2. Unloading goes along the secant; a
+// compression passes in full.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -71,7 +72,7 @@ TEST_CASE("Bond softening: the force follows the bilinear law, the work to break
   CHECK(b.ev[0].sigma == Approx(lambda * sigma0).epsilon(0.002));  // the elastic stress at break
 }
 
-TEST_CASE("Bond softening: unloading goes along the secant, and the damage stays", "[bond][softening]") {
+TEST_CASE("Bond softening: unloading goes along the secant, compression passes in full, the damage stays", "[bond][softening]") {
   const double lambda = 3.0;
   Pulled b(lambda);
   const double A = b.bm.area[0], F0 = sigma0 * A, d0 = sigma0 / kn;
@@ -82,6 +83,10 @@ TEST_CASE("Bond softening: unloading goes along the secant, and the damage stays
   while (b.opening() > d0) REQUIRE_FALSE(b.step(-speed));
   // back at delta_0 along the secant: a quarter of F0, not F0
   CHECK(b.force() == Approx(0.25 * F0).epsilon(0.005));
+  CHECK(b.bs.damage[0] == Approx(0.75).epsilon(0.003));
+  // closed past its length, the crack passes compression on in full: -k_n A delta_0 at -delta_0
+  while (b.opening() > -d0) REQUIRE_FALSE(b.step(-speed));
+  CHECK(b.force() == Approx(-F0).epsilon(0.005));
   CHECK(b.bs.damage[0] == Approx(0.75).epsilon(0.003));
   // reloading retraces the secant to 2 delta_0, then softens on
   while (b.opening() < 2 * d0) REQUIRE_FALSE(b.step(speed));

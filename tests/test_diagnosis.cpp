@@ -101,7 +101,11 @@ TEST_CASE("the effect library: unknown and unavailable effects are one clear err
   REQUIRE_THROWS_WITH(require_effect("bark_beetles", "gap.toml: effects.try"),
                       Catch::Contains("gap.toml: effects.try: unknown effect 'bark_beetles'") &&
                           Catch::Contains("anisotropy, phloem"));
-  REQUIRE_THROWS_WITH(require_effect("softening", "gap.toml: effects.try"), Catch::Contains("not built yet"));
+  // all nine of the issue's effects are there and available
+  for (const char* name : {"anisotropy", "phloem", "strength_scatter", "softening", "diameter", "fixture_compliance",
+                           "seating_toe", "sensor_lowpass", "rate"})
+    REQUIRE(require_effect(name, "gap.toml").name == name);
+  REQUIRE(require_effect("softening", "gap.toml").parameters.at(0).keys.at(0) == "bond.softening_ratio");
   // every available effect has a prior, its source and a parameter
   for (const auto& e : effect_library()) {
     if (!e.available) continue;
