@@ -24,6 +24,11 @@ include(Catch)
 find_package(tomlplusplus 3 REQUIRED CONFIG)              # tomlplusplus::tomlplusplus
 find_package(CLI11 2.1 REQUIRED CONFIG)                   # CLI11::CLI11
 find_package(OpenMP REQUIRED COMPONENTS CXX)              # OpenMP::OpenMP_CXX
+# libcsv (libcsv-dev, RFC 4180 CSV): no CMake or pkg-config file, so found by its header and library
+find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(LIBCSV_LIBRARY csv REQUIRED)
+add_library(libcsv::csv UNKNOWN IMPORTED)
+set_target_properties(libcsv::csv PROPERTIES IMPORTED_LOCATION ${LIBCSV_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${LIBCSV_INCLUDE_DIR})
 find_package(Boost 1.74 REQUIRED)                         # Boost::headers (Boost.Math distributions)
 find_package(NLopt 2.7 REQUIRED CONFIG)                   # NLopt::nlopt (joint calibration's optimiser)
 

@@ -158,12 +158,16 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
 }
 
 std::map<std::string, std::string> read_summary_csv(const std::string& dir) {
+  // quantity,simulated,...: the first two columns, by row; an unreadable or missing file is an
+  // empty map (the run counts as not done)
   std::map<std::string, std::string> v;
-  std::ifstream f(dir + "/summary.csv");
-  std::string line;
-  while (std::getline(f, line)) {
-    const auto c = calibration::split_csv(line);
-    if (c.size() >= 2) v[c[0]] = c[1];
+  if (!fs::exists(dir + "/summary.csv")) return v;
+  try {
+    const calibration::CsvTable t = calibration::read_csv_table(dir + "/summary.csv");
+    for (const auto& r : t.rows)
+      if (r.cells.size() >= 2) v[r.cells[0]] = r.cells[1];
+  } catch (const sim::UserError&) {
+    v.clear();
   }
   return v;
 }
@@ -206,35 +210,26 @@ void stamp_validation(const std::string& dir, const std::string& params) {
 
 std::map<std::string, ValidatedTest> read_validation(const std::string& dir) {
   const std::string path = dir + "/validation.csv";
-  std::ifstream f(path);
-  if (!f) throw sim::UserError(path + ": cannot open (did the validation finish? see " + dir + "/job.log)");
-  std::string line;
-  std::getline(f, line);
-  const auto head = calibration::split_csv(line);
-  auto col = [&](const char* name) {
-    for (size_t k = 0; k < head.size(); ++k)
-      if (head[k] == name) return k;
-    throw sim::UserError(path + ": column '" + name + "' missing");
+  if (!fs::exists(path)) throw sim::UserError(path + ": cannot open (did the validation finish? see " + dir + "/job.log)");
+  const calibration::CsvTable t = calibration::read_csv_table(path);
+  const std::string expected = "test, physical_mean_N, simulated_N, error_pct, simulated_slope_N_per_mm, physical_slope_N_per_mm, fractured";
+  auto col = [&](const char* name) { return static_cast<int>(t.require_column(name, expected)); };
+  const int ct = col("test"), cp = col("physical_mean_N"), cs = col("simulated_N"), ce = col("error_pct"),
+            csl = col("simulated_slope_N_per_mm"), cps = col("physical_slope_N_per_mm"), cf = col("fractured");
+  auto num = [&](const calibration::CsvTable::Row& r, int c) {
+    const double v = t.number(r, c, false);
+    return std::isnan(v) ? 0.0 : v;
   };
-  const size_t ct = col("test"), cp = col("physical_mean_N"), cs = col("simulated_N"), ce = col("error_pct"),
-               csl = col("simulated_slope_N_per_mm"), cps = col("physical_slope_N_per_mm"), cf = col("fractured");
   std::map<std::string, ValidatedTest> out;
-  auto num = [](const std::string& s) { return s.empty() ? 0.0 : std::stod(s); };
-  while (std::getline(f, line)) {
-    if (line.empty()) continue;
-    const auto c = calibration::split_csv(line);
+  for (const auto& r : t.rows) {
     ValidatedTest v;
-    try {
-      v.physical = num(c.at(cp));
-      v.simulated = num(c.at(cs));
-      v.error_pct = num(c.at(ce));
-      v.slope = num(c.at(csl));
-      v.physical_slope = num(c.at(cps));
-      v.fractured = c.at(cf) == "1";
-    } catch (const std::exception&) {
-      throw sim::UserError(path + ": a row is not test,numbers...: " + line);
-    }
-    out[c.at(ct)] = v;
+    v.physical = num(r, cp);
+    v.simulated = num(r, cs);
+    v.error_pct = num(r, ce);
+    v.slope = num(r, csl);
+    v.physical_slope = num(r, cps);
+    v.fractured = t.cell(r, cf) == "1";
+    out[t.cell(r, ct)] = v;
   }
   return out;
 }

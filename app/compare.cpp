@@ -53,23 +53,17 @@ bool case_done(const Case& c) {
 // touches the cutter, the work of the clamp force over the travel, and the sharp drops (the
 // clamp force falling by more than half its peak from one record to the next).
 void read_curve(Case& c) {
-  std::ifstream f(c.job.dir + "/curve.csv");
-  std::string line;
-  std::getline(f, line);  // # comment
-  std::getline(f, line);
-  const auto head = calibration::split_csv(line);
+  const calibration::CsvTable t = calibration::read_csv_table(c.job.dir + "/curve.csv");
   auto col = [&](const std::string& prefix) {
-    for (size_t k = 0; k < head.size(); ++k)
-      if (head[k].rfind(prefix, 0) == 0) return static_cast<int>(k);
-    throw sim::UserError(c.job.dir + "/curve.csv: no column " + prefix);
+    for (size_t k = 0; k < t.header.size(); ++k)
+      if (t.header[k].rfind(prefix, 0) == 0) return static_cast<int>(k);
+    throw sim::UserError(t.path + ": no column " + prefix + "...");
   };
   const int it = col("travel"), ic = col("clamp_force");
   std::vector<double> x, F;
-  while (std::getline(f, line)) {
-    const auto v = calibration::split_csv(line);
-    if (static_cast<int>(v.size()) <= std::max(it, ic)) continue;
-    x.push_back(std::stod(v[it]));
-    F.push_back(std::stod(v[ic]));
+  for (const auto& r : t.rows) {
+    x.push_back(t.number(r, it, true));
+    F.push_back(t.number(r, ic, true));
   }
   double peak = 0, sum = 0;
   int n = 0;

@@ -110,24 +110,16 @@ bool validate_points(const Settings& S, const BatchArgs& a, std::vector<Point>& 
 
 // The study's errors (targets.csv: source_error_pct per test and quantity), in %.
 std::map<std::string, double> read_study_errors(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw sim::UserError(path + ": cannot open the study's targets");
-  std::string line;
-  std::getline(f, line);
-  const auto head = split_csv(line);
-  size_t ct = head.size(), cq = head.size(), ce = head.size();
-  for (size_t k = 0; k < head.size(); ++k) {
-    if (head[k] == "test") ct = k;
-    if (head[k] == "quantity") cq = k;
-    if (head[k] == "source_error_pct") ce = k;
-  }
-  if (ce == head.size() || ct == head.size() || cq == head.size())
-    throw sim::UserError(path + ": expected columns test, quantity, source_error_pct");
+  const calibration::CsvTable t = calibration::read_csv_table(path);
+  const std::string expected = "test, quantity, source_error_pct";
+  const int ct = static_cast<int>(t.require_column("test", expected)), cq = static_cast<int>(t.require_column("quantity", expected)),
+            ce = static_cast<int>(t.require_column("source_error_pct", expected));
   std::map<std::string, double> out;
-  while (std::getline(f, line)) {
-    const auto c = split_csv(line);
-    if (c.size() <= ce || c[ce].empty()) continue;
-    out[c[ct] + " " + (c[cq] == "linear_slope" ? "slope" : c[cq] == "peak_force" ? "peak" : c[cq])] = std::stod(c[ce]);
+  for (const auto& r : t.rows) {
+    const double e = t.number(r, ce, false);
+    if (std::isnan(e)) continue;
+    const std::string q = t.cell(r, cq);
+    out[t.cell(r, ct) + " " + (q == "linear_slope" ? "slope" : q == "peak_force" ? "peak" : q)] = e;
   }
   return out;
 }

@@ -11,46 +11,32 @@
 
 namespace app {
 
-using calibration::split_csv;
-
 std::map<std::string, std::vector<PhysicalPoint>> read_table7(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw sim::UserError(path + ": cannot open the table of physical specimens");
-  std::string line;
-  std::getline(f, line);
-  const auto head = split_csv(line);
-  auto col = [&](const std::string& name) {
-    for (size_t k = 0; k < head.size(); ++k)
-      if (head[k] == name) return k;
-    throw sim::UserError(path + ": column '" + name + "' missing");
-  };
-  const size_t c_no = col("specimen");
-  struct Columns { std::string test; size_t d, f, l; bool has_length; };
+  const calibration::CsvTable t = calibration::read_csv_table(path);
+  const std::string expected = "specimen and each test's diameter and force columns (stem/lab_registry.cpp)";
+  const int c_no = static_cast<int>(t.require_column("specimen", expected));
+  struct Columns { std::string test; int d, f, l; };
   std::vector<Columns> cols;
-  for (const auto& t : stem::lab_tests()) {
-    if (!*t.table7_force) continue;
-    const bool has_length = *t.table7_length;
-    cols.push_back({t.name, col(t.table7_diameter), col(t.table7_force), has_length ? col(t.table7_length) : 0, has_length});
+  for (const auto& lt : stem::lab_tests()) {
+    if (!*lt.table7_force) continue;
+    auto col = [&](const char* name) { return static_cast<int>(t.require_column(name, expected)); };
+    cols.push_back({lt.name, col(lt.table7_diameter), col(lt.table7_force), *lt.table7_length ? col(lt.table7_length) : -1});
   }
   std::map<std::string, std::vector<PhysicalPoint>> rows;
-  int line_no = 1, numbered = 0;
-  while (std::getline(f, line)) {
-    ++line_no;
-    const auto c = split_csv(line);
-    if (c.empty() || c[c_no].empty() || !std::isdigit(static_cast<unsigned char>(c[c_no][0]))) continue;  // e.g. the EDEM row
-    try {
-      const int number = std::stoi(c.at(c_no));
-      for (const auto& k : cols)
-        rows[k.test].push_back({number, std::stod(c.at(k.d)) * 1e-3, std::stod(c.at(k.f)),
-                                k.has_length ? std::stod(c.at(k.l)) * 1e-3 : 0.0});
-      ++numbered;
-    } catch (const std::exception&) {
-      throw sim::UserError(path + ":" + std::to_string(line_no) + ": not a row of numbers");
-    }
+  int numbered = 0;
+  for (const auto& r : t.rows) {
+    const std::string no = t.cell(r, c_no);
+    if (no.empty() || !std::isdigit(static_cast<unsigned char>(no[0]))) continue;  // e.g. the EDEM row
+    const int number = static_cast<int>(t.number(r, c_no, true));
+    for (const auto& k : cols)
+      rows[k.test].push_back({number, t.number(r, k.d, true) * 1e-3, t.number(r, k.f, true),
+                              k.l >= 0 ? t.number(r, k.l, true) * 1e-3 : 0.0});
+    ++numbered;
   }
   if (numbered == 0) throw sim::UserError(path + ": no numbered specimen rows");
   return rows;
 }
+
 Stats stats(const std::vector<double>& v) {
   Stats s;
   s.n = static_cast<int>(v.size());

@@ -20,39 +20,22 @@ double Factor::encode(double x) const {
 }
 
 std::vector<Factor> read_factor_table(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw sim::UserError(path + ": cannot open the factor table");
-  std::string line;
-  std::getline(f, line);
-  const auto head = split_csv(line);
-  auto col = [&](const char* name) {
-    for (size_t k = 0; k < head.size(); ++k)
-      if (head[k] == name) return k;
-    throw sim::UserError(path + ": column '" + name + "' missing (a factor table has symbol,name,low,medium,high)");
-  };
-  const size_t cs = col("symbol"), cn = col("name"), cl = col("low"), cm = col("medium"), ch = col("high");
-  size_t cscale = head.size();
-  for (size_t k = 0; k < head.size(); ++k)
-    if (head[k] == "scale") cscale = k;
+  const CsvTable t = read_csv_table(path);
+  const std::string expected = "symbol, name, low, medium, high and optionally scale";
+  auto col = [&](const char* name) { return static_cast<int>(t.require_column(name, expected)); };
+  const int cs = col("symbol"), cn = col("name"), cl = col("low"), cm = col("medium"), ch = col("high");
+  const int cscale = t.column("scale");
   std::vector<Factor> out;
-  int row = 1;
-  while (std::getline(f, line)) {
-    ++row;
-    if (line.empty()) continue;
-    const auto c = split_csv(line);
+  for (const auto& r : t.rows) {
     Factor fa;
-    try {
-      fa.symbol = c.at(cs);
-      fa.name = c.at(cn);
-      fa.low = std::stod(c.at(cl));
-      fa.medium = std::stod(c.at(cm));
-      fa.high = std::stod(c.at(ch));
-    } catch (const std::exception&) {
-      throw sim::UserError(path + ":" + std::to_string(row) + ": expected symbol,name,low,medium,high with numbers");
-    }
-    const std::string where = path + ":" + std::to_string(row) + ": ";
-    if (cscale < head.size()) {
-      const std::string sc = cscale < c.size() ? c[cscale] : "";
+    fa.symbol = t.cell(r, cs);
+    fa.name = t.cell(r, cn);
+    fa.low = t.number(r, cl, true);
+    fa.medium = t.number(r, cm, true);
+    fa.high = t.number(r, ch, true);
+    const std::string where = path + ":" + std::to_string(r.line) + ": ";
+    if (cscale >= 0) {
+      const std::string sc = t.cell(r, cscale);
       if (sc == "log") fa.log_scale = true;
       else if (sc != "linear" && !sc.empty())
         throw sim::UserError(where + "scale '" + sc + "' is not one of linear, log");

@@ -195,33 +195,21 @@ void write_fit_files(const Fit& fit, const std::string& prefix) {
 }
 
 Table read_design_table(const std::string& path, const std::string& response) {
-  std::ifstream f(path);
-  if (!f) throw sim::UserError(path + ": cannot open the design table");
-  std::string line;
-  std::getline(f, line);
-  const std::vector<std::string> head = split_csv(line);
+  const CsvTable d = read_csv_table(path);
   int ry = -1;
   std::vector<int> fx;
   Table t;
-  for (int k = 0; k < static_cast<int>(head.size()); ++k) {
-    if (head[k] == response) ry = k;
-    else if (head[k] != "run") { fx.push_back(k); t.factors.push_back(head[k]); }
+  for (int k = 0; k < static_cast<int>(d.header.size()); ++k) {
+    if (d.header[k] == response) ry = k;
+    else if (d.header[k] != "run") { fx.push_back(k); t.factors.push_back(d.header[k]); }
   }
   if (ry < 0) throw sim::UserError(path + ": no column '" + response + "' (the --response column)");
   if (t.factors.empty()) throw sim::UserError(path + ": no factor columns besides '" + response + "'");
-  int row = 1;
-  while (std::getline(f, line)) {
-    ++row;
-    if (line.empty()) continue;
-    const std::vector<std::string> c = split_csv(line);
-    try {
-      std::vector<double> x;
-      for (int k : fx) x.push_back(std::stod(c.at(k)));
-      t.y.push_back(std::stod(c.at(ry)));
-      t.X.push_back(x);
-    } catch (const std::exception&) {
-      throw sim::UserError(path + ":" + std::to_string(row) + ": every factor and the response must be a number");
-    }
+  for (const auto& r : d.rows) {
+    std::vector<double> x;
+    for (int k : fx) x.push_back(d.number(r, k, true));
+    t.y.push_back(d.number(r, ry, true));
+    t.X.push_back(x);
   }
   return t;
 }

@@ -12,7 +12,7 @@ WITH_TEST_TOOLS=0
 [ "${1:-}" = "--with-test-tools" ] && WITH_TEST_TOOLS=1
 PKGS=(cmake g++ make pkg-config
       libbullet-dev libeigen3-dev libboost-dev libnlopt-dev libassimp-dev libfcl-dev libhdf5-dev hdf5-tools catch2
-      libtomlplusplus-dev libcli11-dev python3-h5py python3-numpy python3-matplotlib)
+      libtomlplusplus-dev libcli11-dev libcsv-dev python3-h5py python3-numpy python3-matplotlib)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
