@@ -1,5 +1,5 @@
 # app: the stemcut command-line program.
-add_library(stemcut_app STATIC scenario_reader.cpp lab_scenario.cpp commands.cpp format.cpp bench_scale.cpp physical_tests.cpp validate.cpp doe.cpp calibration_runs.cpp calibrate.cpp joint.cpp sweep.cpp compare.cpp plot_script.cpp wood.cpp gap.cpp gap_setup.cpp gap_report.cpp gap_selftest.cpp)
+add_library(stemcut_app STATIC result_files.cpp scenario_reader.cpp lab_scenario.cpp commands.cpp format.cpp bench_scale.cpp physical_tests.cpp validate.cpp doe.cpp calibration_runs.cpp calibrate.cpp joint.cpp sweep.cpp compare.cpp plot_script.cpp wood.cpp gap.cpp gap_setup.cpp gap_report.cpp gap_selftest.cpp)
 # validate draws its plots with scripts/plot_validation.py of this source tree
 target_compile_definitions(stemcut_app PRIVATE STEMCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(stemcut_app PUBLIC ${PROJECT_SOURCE_DIR})

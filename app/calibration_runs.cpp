@@ -1,4 +1,5 @@
 #include "app/calibration_runs.hpp"
+#include "app/result_files.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -157,21 +158,6 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
   return {id, dir, {self_exe(), "run", dir + "/scenario.toml", "--out", dir, "--threads", std::to_string(threads)}};
 }
 
-std::map<std::string, std::string> read_summary_csv(const std::string& dir) {
-  // quantity,simulated,...: the first two columns, by row; an unreadable or missing file is an
-  // empty map (the run counts as not done)
-  std::map<std::string, std::string> v;
-  if (!fs::exists(dir + "/summary.csv")) return v;
-  try {
-    const calibration::CsvTable t = calibration::read_csv_table(dir + "/summary.csv");
-    for (const auto& r : t.rows)
-      if (r.cells.size() >= 2) v[r.cells[0]] = r.cells[1];
-  } catch (const sim::UserError&) {
-    v.clear();
-  }
-  return v;
-}
-
 std::optional<RunSummary> read_run_summary(const std::string& dir) {
   auto v = read_summary_csv(dir);
   if (v["status"] != "complete") return std::nullopt;
@@ -211,26 +197,8 @@ void stamp_validation(const std::string& dir, const std::string& params) {
 std::map<std::string, ValidatedTest> read_validation(const std::string& dir) {
   const std::string path = dir + "/validation.csv";
   if (!fs::exists(path)) throw sim::UserError(path + ": cannot open (did the validation finish? see " + dir + "/job.log)");
-  const calibration::CsvTable t = calibration::read_csv_table(path);
-  const std::string expected = "test, physical_mean_N, simulated_N, error_pct, simulated_slope_N_per_mm, physical_slope_N_per_mm, fractured";
-  auto col = [&](const char* name) { return static_cast<int>(t.require_column(name, expected)); };
-  const int ct = col("test"), cp = col("physical_mean_N"), cs = col("simulated_N"), ce = col("error_pct"),
-            csl = col("simulated_slope_N_per_mm"), cps = col("physical_slope_N_per_mm"), cf = col("fractured");
-  auto num = [&](const calibration::CsvTable::Row& r, int c) {
-    const double v = t.number(r, c, false);
-    return std::isnan(v) ? 0.0 : v;
-  };
   std::map<std::string, ValidatedTest> out;
-  for (const auto& r : t.rows) {
-    ValidatedTest v;
-    v.physical = num(r, cp);
-    v.simulated = num(r, cs);
-    v.error_pct = num(r, ce);
-    v.slope = num(r, csl);
-    v.physical_slope = num(r, cps);
-    v.fractured = t.cell(r, cf) == "1";
-    out[t.cell(r, ct)] = v;
-  }
+  for (auto& v : read_validation_csv(path)) out[v.test] = std::move(v);
   return out;
 }
 

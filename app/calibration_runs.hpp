@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "app/format.hpp"  // fmt, pct: the reports' number formats
+#include "app/result_files.hpp"  // read_summary_csv, ValidationRow
 #include "app/scenario_reader.hpp"
 #include "calibration/job_queue.hpp"
 
@@ -60,8 +61,6 @@ calibration::Job scenario_job(const std::string& id, const std::string& dir, con
                               const std::string& header, int threads);
 toml::table parse_scenario(const std::string& path);
 
-// summary.csv of a run as quantity -> value (empty if there is none).
-std::map<std::string, std::string> read_summary_csv(const std::string& dir);
 // summary.csv of a finished `stemcut run` (status complete), else nullopt.
 struct RunSummary {
   double peak = 0, slope = 0;  // N, N/m
@@ -78,11 +77,7 @@ bool validation_done(const std::string& dir, const std::string& params);
 void stamp_validation(const std::string& dir, const std::string& params);
 
 // One test's row of a validation.csv.
-struct ValidatedTest {
-  double physical = 0, simulated = 0, error_pct = 0;  // N, N, %
-  double slope = 0, physical_slope = 0;              // N/mm (physical 0 = not published)
-  bool fractured = false;
-};
+using ValidatedTest = ValidationRow;  // app/result_files.hpp
 // validation.csv of a finished validation, by test name (three_point_bending, ...).
 std::map<std::string, ValidatedTest> read_validation(const std::string& dir);
 

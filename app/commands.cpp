@@ -1,5 +1,6 @@
 #include "app/commands.hpp"
 #include "app/format.hpp"
+#include "app/result_files.hpp"
 #include "stem/lab_registry.hpp"
 #include "machine/bench_parts.hpp"
 #include "machine/cutter_mesh.hpp"
@@ -105,21 +106,21 @@ void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::str
   std::printf("  run: %d spheres, %lld steps of %.3g s (%s), %.2f ms simulated, %.1f s wall\n", r.specimen.particles,
               static_cast<long long>(r.steps), r.dt, r.time_step.limited_by, r.sim_time * 1e3, r.wall_seconds);
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView), curve.csv, summary.csv, run.log\n", dir.c_str());
-  std::ofstream csv(dir + "/summary.csv");
-  csv << "quantity,simulated,physical,unit,error_pct\n";
-  csv << "test," << stem::lab_test_name(s.kind) << ",,-,\n";
-  csv << "status," << (r.interrupted ? "interrupted" : "complete") << ",,-,\n";
-  csv << "peak_force," << r.curve.peak_force << "," << s.reference_peak << ",N," << pct(r.curve.peak_force, s.reference_peak) << "\n";
+  SummaryCsv sum;
+  sum.text("test", stem::lab_test_name(s.kind));
+  sum.text("status", r.interrupted ? "interrupted" : "complete");
+  sum.value("peak_force", r.curve.peak_force, "N", s.reference_peak, pct(r.curve.peak_force, s.reference_peak));
   if (ref_slope > 0)
-    csv << "linear_slope," << r.curve.slope * 1e-3 << "," << ref_slope * 1e-3 << ",N/mm," << pct(r.curve.slope, ref_slope) << "\n";
+    sum.value("linear_slope", r.curve.slope * 1e-3, "N/mm", ref_slope * 1e-3, pct(r.curve.slope, ref_slope));
   else
-    csv << "linear_slope," << r.curve.slope * 1e-3 << ",,N/mm,\n";
+    sum.value("linear_slope", r.curve.slope * 1e-3, "N/mm");
   if (s.kind == stem::LabTest::bending)
-    csv << "apparent_modulus," << r.modulus << "," << s.reference_modulus << ",Pa," << pct(r.modulus, s.reference_modulus) << "\n";
-  csv << "displacement_at_peak," << r.curve.disp_at_peak << ",,m,\n";
-  csv << "fractured," << (r.fractured ? 1 : 0) << ",,-,\n";
-  csv << "broken_bonds," << r.breaks << ",,-,\n";
-  csv << "wall_time," << r.wall_seconds << ",,s,\n";
+    sum.value("apparent_modulus", r.modulus, "Pa", s.reference_modulus, pct(r.modulus, s.reference_modulus));
+  sum.value("displacement_at_peak", r.curve.disp_at_peak, "m");
+  sum.count("fractured", r.fractured ? 1 : 0);
+  sum.count("broken_bonds", r.breaks);
+  sum.value("wall_time", r.wall_seconds, "s");
+  sum.write(dir + "/summary.csv");
 }
 
 void install_signal_handlers() {
@@ -208,20 +209,31 @@ int run_cutting_scenario(ScenarioReader& reader, const RunArgs& a, const std::st
               r.rotor_inertia);
   std::printf("[%s] sphere centres inside the cutter at the end: %d%s\n", name.c_str(), r.particles_inside_cutter,
               r.particles_inside_cutter ? " (WARNING: the contact let spheres through the blade)" : "");
-  std::ofstream sum(dir + "/summary.csv");
-  sum << "quantity,value,unit\nstatus," << (r.interrupted ? "interrupted" : "complete") << ",\npeak_force," << r.peak_force << ",N\ntravel_at_peak," << r.travel_at_peak
-      << ",m\nshear_stress," << tau << ",Pa\nbroken_bonds," << r.broken_bonds << ",\nmin_cutter_speed," << r.min_cutter_rpm
-      << ",rpm\npeak_clamp_force," << r.peak_clamp_force << ",N\nfirst_contact_time," << r.first_contact_time
-      << ",s\nseparation_time," << r.separation_time << ",s\ntravel_at_separation," << r.travel_at_separation
-      << ",m\nwall_contact_to_separation," << r.wall_to_separation << ",s\nparticles_inside_cutter,"
-      << r.particles_inside_cutter << ",\n";
+  SummaryCsv sum;
+  sum.text("status", r.interrupted ? "interrupted" : "complete");
+  sum.value("peak_force", r.peak_force, "N");
+  sum.value("travel_at_peak", r.travel_at_peak, "m");
+  sum.value("shear_stress", tau, "Pa");
+  sum.count("broken_bonds", r.broken_bonds);
+  sum.value("min_cutter_speed", r.min_cutter_rpm, "rpm");
+  sum.value("peak_clamp_force", r.peak_clamp_force, "N");
+  sum.value("first_contact_time", r.first_contact_time, "s");
+  sum.value("separation_time", r.separation_time, "s");
+  sum.value("travel_at_separation", r.travel_at_separation, "m");
+  sum.value("wall_contact_to_separation", r.wall_to_separation, "s");
+  sum.count("particles_inside_cutter", r.particles_inside_cutter);
   for (const auto* f : {&r.stubble_face, &r.free_face}) {
     const std::string k = f->side < 0 ? "stubble_" : "free_";
-    sum << k << "rq," << f->rq << ",m\n" << k << "peak_to_valley," << f->peak_to_valley << ",m\n" << k << "mean_height,"
-        << f->mean_height << ",m\n" << k << "damage_mean," << f->damage_mean << ",m\n" << k << "damage_max," << f->damage_max
-        << ",m\n" << k << "broken_bonds," << f->broken_bonds << ",\n" << k << "torn_fraction," << f->torn_fraction << ",\n";
+    sum.value(k + "rq", f->rq, "m");
+    sum.value(k + "peak_to_valley", f->peak_to_valley, "m");
+    sum.value(k + "mean_height", f->mean_height, "m");
+    sum.value(k + "damage_mean", f->damage_mean, "m");
+    sum.value(k + "damage_max", f->damage_max, "m");
+    sum.count(k + "broken_bonds", f->broken_bonds);
+    sum.value(k + "torn_fraction", f->torn_fraction, "-");
   }
-  sum << "wall_time," << wall << ",s\n";
+  sum.value("wall_time", wall, "s");
+  sum.write(dir + "/summary.csv");
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView: stem, bonds, cutter), curve.csv, summary.csv\n", dir.c_str());
   return 0;
 }

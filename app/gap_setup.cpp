@@ -1,3 +1,4 @@
+#include "app/result_files.hpp"
 #include "app/gap_setup.hpp"
 
 #include <algorithm>
@@ -156,8 +157,15 @@ std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::strin
       const double ulo = calibration::to_coordinate(ep.coordinate, ep.prior_lo),
                    uhi = calibration::to_coordinate(ep.coordinate, ep.prior_hi);
       std::vector<double> ends;
-      if (c.levels == 2) ends = {ep.prior_lo, ep.prior_hi};
-      else ends = {std::abs(ulo - ub) >= std::abs(uhi - ub) ? ep.prior_lo : ep.prior_hi};
+      if (c.levels == 2) {
+        ends = {ep.prior_lo, ep.prior_hi};
+        // a base at one end of the prior (phloem factors of 1, a brittle bond) would leave a
+        // single level: take the prior's middle (in the fitted coordinate) as the second one
+        if (bv[p] == ep.prior_lo || bv[p] == ep.prior_hi)
+          ends = {calibration::from_coordinate(ep.coordinate, 0.5 * (ulo + uhi)), bv[p] == ep.prior_lo ? ep.prior_hi : ep.prior_lo};
+      } else {
+        ends = {std::abs(ulo - ub) >= std::abs(uhi - ub) ? ep.prior_lo : ep.prior_hi};
+      }
       for (double v : ends) {
         if (v == bv[p]) continue;
         std::vector<double> values = bv;
@@ -210,14 +218,11 @@ bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims,
 }
 
 std::map<std::string, calibration::Curve> read_simulated_curves(const std::string& dir) {
-  const calibration::CsvTable vt = calibration::read_csv_table(dir + "/validation.csv");
-  const int ctest = static_cast<int>(vt.require_column("test", "validation.csv")),
-            cdir = static_cast<int>(vt.require_column("run_dir", "validation.csv"));
   std::map<std::string, calibration::Curve> out;
-  for (const auto& row : vt.rows) {
-    const std::string test = vt.cell(row, ctest);
+  for (const auto& row : read_validation_csv(dir + "/validation.csv")) {
+    const std::string& test = row.test;
     if (!stem::find_lab_test(test)) continue;
-    const std::string path = dir + "/" + vt.cell(row, cdir) + "/curve.csv";
+    const std::string path = dir + "/" + row.run_dir + "/curve.csv";
     const calibration::CsvTable c = calibration::read_csv_table(path);
     const int cd = static_cast<int>(c.require_column("displacement_m", path)),
               cf = static_cast<int>(c.require_column("force_N", path));

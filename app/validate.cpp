@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/result_files.hpp"
 #include "app/format.hpp"
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"
@@ -148,9 +149,7 @@ int cmd_validate(const ValidateArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // The tables.
-  std::ofstream csv(a.out + "/validation.csv");
-  csv << "test,physical_mean_N,physical_sd_N,simulated_N,error_pct,simulated_slope_N_per_mm,physical_slope_N_per_mm,"
-         "slope_error_pct,displacement_at_peak_mm,fractured,wall_s,run_dir\n";
+  std::vector<ValidationRow> table;
   std::ostringstream md;
   md << "# stemcut validation: the four lab tests with one parameter set\n\n"
      << "Parameters: " << (a.parameters.empty() ? "each scenario's own (" + a.scenarios + "/*.toml)" : a.parameters)
@@ -170,11 +169,9 @@ int cmd_validate(const ValidateArgs& a) {
        << (ref_slope > 0 ? signed_pct(slope_err) : "n/a (physical slope not published)") << " | "
        << fixed(r.curve.disp_at_peak * 1e3, 3) << " | " << (r.fractured ? "yes" : "no") << " | " << fixed(r.wall_seconds, 1)
        << " |\n";
-    csv << stem::lab_test_name(t.setup.kind) << "," << t.physical.mean << "," << t.physical.sd << "," << r.curve.peak_force
-        << "," << pct(r.curve.peak_force, t.physical.mean) << "," << r.curve.slope * 1e-3 << ","
-        << (ref_slope > 0 ? std::to_string(ref_slope * 1e-3) : "") << "," << (ref_slope > 0 ? std::to_string(slope_err) : "")
-        << "," << r.curve.disp_at_peak * 1e3 << "," << (r.fractured ? 1 : 0) << "," << r.wall_seconds << ","
-        << t.name << "/nominal\n";
+    table.push_back({stem::lab_test_name(t.setup.kind), t.physical.mean, t.physical.sd, r.curve.peak_force,
+                     pct(r.curve.peak_force, t.physical.mean), r.curve.slope * 1e-3, ref_slope > 0 ? ref_slope * 1e-3 : 0.0,
+                     slope_err, r.curve.disp_at_peak * 1e3, r.fractured, r.wall_seconds, t.name + "/nominal"});
   }
   if (a.per_specimen) {
     std::ofstream sp(a.out + "/specimens.csv"), dist(a.out + "/distribution.csv");
@@ -217,7 +214,7 @@ int cmd_validate(const ValidateArgs& a) {
   for (const auto& t : tests) md << "[" << t.name << "](" << t.name << ".png) ";
   md << "\n";
   std::ofstream(a.out + "/validation.md") << md.str();
-  csv.close();
+  write_validation_csv(a.out + "/validation.csv", table);  // last: its presence marks the validation whole
   // The stamp of what was validated (calibration_runs.hpp, validation_done): written by the run
   // itself, so that a validation run from a job list (GNU parallel, Slurm) counts as done too.
   if (!a.parameters.empty())

@@ -20,7 +20,7 @@ wait $p2 || { echo "run at h/2 failed: $out/h_half.log"; exit 2; }
 import csv, sys
 out, h, half = sys.argv[1], sys.argv[2], sys.argv[3]
 def summary(d):
-    return {r["quantity"]: r["value"] for r in csv.DictReader(open(f"{out}/{d}/summary.csv"))}
+    return {r["quantity"]: r["simulated"] for r in csv.DictReader(open(f"{out}/{d}/summary.csv"))}
 a, b = summary("h"), summary("h_half")
 rows = [("peak_force", "N", "sensor peak (the recorded cutting force)"), ("peak_clamp_force", "N", "stem-on-clamp peak (Bullet-step average)"),
         ("travel_at_peak", "m", "travel at the sensor peak"), ("separation_time", "s", "full separation"), ("broken_bonds", "", "bonds broken"),

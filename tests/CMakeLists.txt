@@ -1,5 +1,5 @@
 add_executable(stemcut_tests
-  test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_bond_softening.cpp test_csv.cpp test_beam.cpp
+  test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_bond_softening.cpp test_csv.cpp test_result_files.cpp test_beam.cpp
   test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
   test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
@@ -77,7 +77,7 @@ add_test(NAME cli.gap_reduced_diagnosis
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_reduced.toml ${GAP_DIAG}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_diagnosis PROPERTIES FIXTURES_SETUP gap_diagnosis
-  PASS_REGULAR_EXPRESSION "10/10\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
+  PASS_REGULAR_EXPRESSION "13/13\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
 add_test(NAME output.gap_diagnosis_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnosis.py ${GAP_DIAG})
 set_tests_properties(output.gap_diagnosis_reads_back PROPERTIES FIXTURES_REQUIRED gap_diagnosis)
 add_test(NAME cli.gap_selftest_reduced

@@ -2,8 +2,8 @@
 """Holds the reduced scenarios' results against the values stored in tests/data/stored_results.csv.
 
 Usage: check_stored_results.py STORED.csv OUT_DIR
-Each row names a summary.csv under OUT_DIR (a lab run's: quantity,simulated,...; a cut's:
-quantity,value,...), a quantity, the stored value and a tolerance in percent. Prints one line per
+Each row names a summary.csv under OUT_DIR (quantity,simulated,physical,unit,error_pct: a lab
+run's or a cut's), a quantity, the stored value and a tolerance in percent. Prints one line per
 row and exits 1 if any value moved beyond its tolerance or is missing."""
 import csv
 import os
@@ -14,7 +14,7 @@ def read_summary(path):
     with open(path, newline="", encoding="utf-8-sig") as f:
         rows = list(csv.reader(f))
     header = rows[0]
-    col = header.index("simulated") if "simulated" in header else header.index("value")
+    col = header.index("simulated")
     return {r[0]: r[col] for r in rows[1:] if r}
 
 

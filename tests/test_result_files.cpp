@@ -1,0 +1,51 @@
+// The run and validation tables (app/result_files.hpp): what the writer writes, the reader reads back.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/result_files.hpp"
+
+namespace fs = std::filesystem;
+
+TEST_CASE("summary.csv: the one layout, written and read back", "[csv][output]") {
+  const fs::path d = fs::temp_directory_path() / "stemcut_summary_test";
+  fs::create_directories(d);
+  app::SummaryCsv s;
+  s.text("status", "complete");
+  s.value("peak_force", 45.3586, "N", 75.42, -39.8586);
+  s.value("linear_slope", 726.147, "N/mm");
+  s.count("broken_bonds", 1234567);
+  s.write((d / "summary.csv").string());
+  std::ifstream f(d / "summary.csv");
+  std::string head, row;
+  std::getline(f, head);
+  CHECK(head == "quantity,simulated,physical,unit,error_pct");
+  std::getline(f, row);
+  CHECK(row == "status,complete,,-,");
+  std::getline(f, row);
+  CHECK(row == "peak_force,45.3586,75.42,N,-39.8586");
+  std::getline(f, row);
+  CHECK(row == "linear_slope,726.147,,N/mm,");
+  const auto v = app::read_summary_csv(d.string());
+  CHECK(v.at("status") == "complete");
+  CHECK(v.at("broken_bonds") == "1234567");  // a count in full, not 1.23457e+06
+  CHECK(app::read_summary_csv((d / "nowhere").string()).empty());
+}
+
+TEST_CASE("validation.csv: written and read back, a missing physical slope stays missing", "[csv][output]") {
+  const fs::path p = fs::temp_directory_path() / "stemcut_validation_test.csv";
+  app::ValidationRow b{"three_point_bending", 115.67, 0, 83.21, -28.06, 37.99, 38.53, -1.4, 2.371, true, 78.9, "bending/nominal"};
+  app::ValidationRow c{"radial_compression", 1278.27, 89.01, 1871.95, 46.4, 9511.8, 0, NAN, 0.213, true, 2.3, "compression/nominal"};
+  app::write_validation_csv(p.string(), {b, c});
+  const auto rows = app::read_validation_csv(p.string());
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].test == "three_point_bending");
+  CHECK(rows[0].simulated == Approx(83.21));
+  CHECK(rows[0].physical_slope == Approx(38.53));
+  CHECK(rows[0].run_dir == "bending/nominal");
+  CHECK(rows[1].physical_sd == Approx(89.01));
+  CHECK(rows[1].physical_slope == 0);  // not published
+  CHECK(std::isnan(rows[1].slope_error_pct));
+  CHECK(rows[1].fractured);
+}
