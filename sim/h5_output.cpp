@@ -279,6 +279,13 @@ void H5Output::write_snapshot(const Simulation& s) {
   for (int k = 0; k < s.bond_model.size(); ++k) state[k] = s.bonds.intact[k] ? 0 : 1;
   write_1d(g, "bond_broken", H5T_NATIVE_UINT8, state, nullptr);
   write_1d(g, "bond_break_time", H5T_NATIVE_FLOAT, break_time_, "s");
+  if (!s.bonds.damage.empty()) {  // softening bonds (docs/physics.md, "Bond softening")
+    std::vector<float> damage(s.bonds.damage.begin(), s.bonds.damage.end());
+    for (int k = 0; k < s.bond_model.size(); ++k)
+      if (!s.bonds.intact[k]) damage[k] = 1.0f;
+    write_1d(g, "bond_damage", H5T_NATIVE_FLOAT, damage, nullptr);
+    has_damage_ = true;
+  }
   snap_wall_size_.push_back(write_walls(g, s));
   write_parts(g);
   H5Gclose(g);
@@ -432,6 +439,9 @@ void H5Output::write_xdmf() {
           << n_bonds_ << "\">" << h5 << ":" << g << "/bond_broken</DataItem>\n  </Attribute>\n";
         o << "  <Attribute Name=\"break_time\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
           << n_bonds_ << "\">" << h5 << ":" << g << "/bond_break_time</DataItem>\n  </Attribute>\n";
+        if (has_damage_)
+          o << "  <Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
+            << n_bonds_ << "\">" << h5 << ":" << g << "/bond_damage</DataItem>\n  </Attribute>\n";
       } else {
         o << "  <Attribute Name=\"sigma\" AttributeType=\"Scalar\" Center=\"Cell\">\n   <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"4\" Dimensions=\""
           << snap_bonds_[k] << "\">" << h5 << ":" << g << "/intact_bond_sigma</DataItem>\n  </Attribute>\n";

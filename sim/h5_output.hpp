@@ -68,6 +68,7 @@ class H5Output {
   std::vector<Part> parts_;
   int n_bonds_ = 0;
   std::vector<float> break_time_;  // per bond, s; -1 while intact
+  bool has_damage_ = false;  // the bonds soften: each snapshot has bond_damage (and the XDMF shows it)
   bool has_plane_ = false;
   Vec3 plane_point_ = Vec3::Zero(), plane_normal_ = Vec3::UnitX();
   double plane_half_ = 0;

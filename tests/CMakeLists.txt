@@ -226,3 +226,9 @@ add_test(NAME cli.cutting_missing_mesh_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "cutting_missing_mesh.toml: key 'cutter.mesh' = .no_such_cutter.obj.: mesh file .*no_such_cutter.obj' does not exist"
           ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/cutting_missing_mesh.toml
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Softening bonds: the damage of every bond in every snapshot of run.h5, and in the XDMF.
+set(SOFT_OUT ${PROJECT_BINARY_DIR}/test_out/softening_bending)
+add_test(NAME output.softening_damage_in_run_h5
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/bending.toml --threads 1 --set bond.softening_ratio=2 --out '${SOFT_OUT}' >/dev/null && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_softening_output.py' '${SOFT_OUT}'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
