@@ -1,9 +1,7 @@
 #include "app/physical_tests.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "calibration/csv.hpp"
 #include "sim/types.hpp"

@@ -94,12 +94,7 @@ CsvTable parse_csv_table(const std::string& text_in, const std::string& path) {
     ++r.line;
     if (!quoted) {
       const auto a = line.find_first_not_of(" \t\r");
-      if (a != std::string::npos && line[a] == '#') {
-        std::string c = line.substr(a + 1);
-        while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
-        t.comments.push_back(c);
-        continue;
-      }
+      if (a != std::string::npos && line[a] == '#') continue;
     }
     if (toggles_quote(line)) quoted = !quoted;
     line += '\n';

@@ -21,7 +21,6 @@ struct CsvTable {
     std::vector<std::string> cells;
   };
   std::vector<Row> rows;
-  std::vector<std::string> comments;  // the comment lines, without their '#', in file order
   // The column's index, or -1 when the header lacks it.
   int column(const std::string& name) const;
   // The column's index; a UserError naming the file and the columns it must have when missing.

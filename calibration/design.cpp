@@ -1,9 +1,7 @@
 #include "calibration/design.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "calibration/csv.hpp"
 #include "sim/types.hpp"

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "calibration/csv.hpp"
 #include "sim/types.hpp"

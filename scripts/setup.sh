@@ -30,7 +30,7 @@ if [ "$WITH_TEST_TOOLS" = 1 ]; then
     echo "[setup] installing the test tools: ParaView's Python, Xvfb, Slurm, GNU parallel"
     SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
     { $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
-        python3-paraview xvfb xauth slurm-wlm parallel; } || echo "[setup] the test tools could not be installed: their tests will be skipped"
+        python3-paraview xvfb xauth x11-utils slurm-wlm parallel; } || echo "[setup] the test tools could not be installed: their tests will be skipped"
   fi
 fi
 JOBS=$(nproc)

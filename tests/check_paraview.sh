@@ -14,8 +14,12 @@ for n in $(seq 90 130); do
   [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] && continue
   Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp > "$run/xvfb.log" 2>&1 &
   xpid=$!
-  for i in $(seq 100); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
-  if [ -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
+  # ready = the server is alive and answers a client (the socket alone appears before it
+  # accepts connections: "bad X server connection" once under load); xdpyinfo where installed
+  ready() { kill -0 "$xpid" 2> /dev/null && [ -e "/tmp/.X11-unix/X$n" ] &&
+            { ! command -v xdpyinfo > /dev/null || xdpyinfo -display ":$n" > /dev/null 2>&1; }; }
+  for i in $(seq 200); do ready && break; sleep 0.1; done
+  if ready; then display=":$n"; break; fi
   kill "$xpid" 2> /dev/null || true
 done
 [ -n "$display" ] || { echo "no Xvfb display could be started"; cat "$run/xvfb.log"; exit 1; }

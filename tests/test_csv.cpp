@@ -22,7 +22,6 @@ TEST_CASE("CSV: CR LF, a UTF-8 byte-order mark, blanks round cells, blank and co
   CHECK(t.rows[0].line == 4);
   CHECK(t.rows[1].cells == std::vector<std::string>{"4", "5", ""});
   CHECK(t.rows[1].line == 6);
-  CHECK(t.comments == std::vector<std::string>{" from a spreadsheet", " note"});
   CHECK(std::isnan(t.number(t.rows[1], 2, false)));
 }
 
@@ -33,7 +32,6 @@ TEST_CASE("CSV: quoted fields keep commas, doubled quotes and line breaks", "[cs
   CHECK(t.rows[0].cells[1] == "say \"hi\"");
   CHECK(t.rows[1].cells[1] == "two\nlines, # not a comment\n# nor this");
   CHECK(t.number(t.rows[1], 2, true) == 2);
-  CHECK(t.comments.empty());
 }
 
 TEST_CASE("CSV: a malformed file is one error naming the file and the line", "[csv][input]") {
