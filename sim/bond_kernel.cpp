@@ -74,7 +74,7 @@ void report_break(void* context, const BondBreak& b) {
 
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
-                  std::vector<BondBreakEvent>& events) {
+                  std::vector<BondBreakEvent>& events, const std::uint8_t* held) {
   if (m.size() == 0) return;
   const bool damped = !m.c_n.empty();
   BondKernelArgs a{m.i.data(), m.j.data(),
@@ -87,7 +87,7 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    s.x.data()->data(), s.v.data()->data(), s.w.data()->data(),
                    b.fn.data(), b.mn.data(), b.ft.data()->data(), b.mt.data()->data(), b.n.data()->data(),
                    b.force_j.data()->data(), b.torque_i.data()->data(), b.torque_j.data()->data(),
-                   b.sigma.data(), b.tau.data(), b.intact.data(), dt};
+                   b.sigma.data(), b.tau.data(), b.intact.data(), held, dt};
   BreakContext context{&m, &s, &pm, step, time, &events};
   const BondBreakSink sink{report_break, &context};
   const int lanes = bond_kernel_lanes();

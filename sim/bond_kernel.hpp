@@ -26,6 +26,7 @@ struct BondKernelArgs {
   double *force_j, *torque_i, *torque_j;
   float *sigma, *tau;
   std::uint8_t* intact;
+  const std::uint8_t* held;  // null, or 1 per bond that is passed by (held rigidly: update_bonds)
   double dt;
 };
 

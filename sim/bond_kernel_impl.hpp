@@ -135,7 +135,8 @@ template <class V> inline V3<V> turn_with_bond(V3<V> h, const V3<V>& theta, cons
 template <class V> inline void bond_block(const BondKernelArgs& a, long k0, const BondBreakSink& sink) {
   constexpr int W = kLanes<V>;
   unsigned live = 0;
-  for (int l = 0; l < W; ++l) live |= static_cast<unsigned>(a.intact[k0 + l] != 0) << l;
+  for (int l = 0; l < W; ++l)
+    live |= static_cast<unsigned>(a.intact[k0 + l] != 0 && !(a.held && a.held[k0 + l])) << l;
   if (!live) return;
   const double dt = a.dt;
   const V3<V> xi = gather3<V>(a.x, a.bi + k0), xj = gather3<V>(a.x, a.bj + k0);

@@ -106,9 +106,12 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
 // Updates every intact bond for one step and records breaks (sim/bond_kernel.cpp). Forces are written to the
 // per-bond output arrays (force on j, torques on i and j); the caller gathers them per
 // particle (Simulation::gather_and_kick, through csr_start / csr_bond).
+// `held` (null = none): per bond, 1 where both spheres are held together by one rigid clamp
+// (Simulation::prepare); such a bond's relative motion is exactly zero, so it stays at its
+// stress-free start and the kernel passes it by (its force outputs stay zero).
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
-                  std::vector<BondBreakEvent>& events);
+                  std::vector<BondBreakEvent>& events, const std::uint8_t* held = nullptr);
 // Elastic energy stored in the intact bonds, J (a damaged bond: (1 - D) x its elastic energy,
 // but the whole of an elastic normal compression).
 double bond_energy(const BondModel& m, const BondState& b);

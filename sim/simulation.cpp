@@ -106,6 +106,34 @@ void Simulation::apply_mass_scaling() {
   weight_gravity_ = settings.gravity * true_mass_factor_;
 }
 
+// A bond whose two spheres one rigid clamp holds with their rotation locked: every step both
+// get the clamp's velocity and zero spin (drive_clamps), so the bond's relative velocity and
+// spin are exactly zero and its incremental forces never leave zero; its stiffness still
+// counts in the stable step. Passing it by saves its update (the dog-bone's grips hold about
+// a fifth of its bonds) and changes no result by a bit. Only a bond at rest is passed by (one
+// that carries a force from earlier steps, before a clamp was added, is not).
+void Simulation::mark_held_bonds() {
+  const int nb = bond_model.size();
+  std::vector<int> clamp_of(model.size(), -1);
+  for (size_t c = 0; c < clamps.size(); ++c) {
+    if (clamps[c].stiffness > 0 || !clamps[c].lock_rotation) continue;
+    for (int p : clamps[c].particles) clamp_of[p] = static_cast<int>(c);
+  }
+  bond_held_.assign(nb, 0);
+  held_bonds_ = 0;
+  if (!settings.pass_by_held_bonds) return;
+  for (int b = 0; b < nb; ++b) {
+    const int ci = clamp_of[bond_model.i[b]];
+    if (ci < 0 || ci != clamp_of[bond_model.j[b]] || !bonds.intact[b]) continue;
+    if (bonds.fn[b] != 0 || bonds.mn[b] != 0 || bonds.ft[b].squaredNorm() != 0 || bonds.mt[b].squaredNorm() != 0) continue;
+    bond_held_[b] = 1;
+    ++held_bonds_;
+    bonds.force_j[b].setZero();
+    bonds.torque_i[b].setZero();
+    bonds.torque_j[b].setZero();
+  }
+}
+
 TimeStepReport Simulation::prepare() {
   materials.finalize();
   apply_mass_scaling();
@@ -134,6 +162,7 @@ TimeStepReport Simulation::prepare() {
   state.t.assign(n, Vec3::Zero());
   if (bonds.intact.size() != static_cast<size_t>(bond_model.size())) bonds.init(bond_model, state);
   if (bond_model.csr_start.empty()) bond_model.build_csr(n);
+  mark_held_bonds();
   TimeStepReport r = stable_time_step();
   if (settings.dt > 0) {
     r.chosen = settings.dt;
@@ -181,7 +210,8 @@ void Simulation::step() {
   wall_contacts();
   clamp_springs();
   new_breaks.clear();
-  update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks);
+  update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks,
+               held_bonds_ ? bond_held_.data() : nullptr);
   total_breaks += static_cast<std::int64_t>(new_breaks.size());
   // Stage 4: gather, damping, second half kick.
   gather_and_kick(true);

@@ -29,6 +29,9 @@ struct SolverSettings {
   // the rate check. 1 = the true inertia.
   double mass_scaling = 1;
   int check_interval = 200;    // steps between blow-up checks
+  // Pass by the bonds one rigid clamp holds (Simulation::held_bond_count): true. false
+  // updates them too, to the same result bit for bit (tests/test_lab.cpp checks it).
+  bool pass_by_held_bonds = true;
 };
 
 // Why the time step is what it is (printed by every run).
@@ -67,6 +70,9 @@ class Simulation {
   // Holds the clamp's particles (ParticleModel::fix) and drives them; call before prepare().
   int add_clamp(Clamp c);
   double kinetic_energy() const;
+  // Bonds the bond stage passes by: both spheres in one rigid, rotation-locked clamp (set by
+  // prepare(); their relative motion is zero, so they never leave their stress-free start).
+  int held_bond_count() const { return held_bonds_; }
   int contact_count() const;  // particle-particle pairs in contact now
 
   // Stable-step estimate (docs/physics.md, "Stable time step").
@@ -84,6 +90,7 @@ class Simulation {
   void rebuild();
   void zero_forces();
   void apply_mass_scaling();
+  void mark_held_bonds();
   void reset_force(long p) {
     state.f[p] = model.mass[p] * weight_gravity_;
     if (!external_force.empty()) state.f[p] += external_force[p];
@@ -108,6 +115,8 @@ class Simulation {
   std::vector<int> csr_fill_;
   std::vector<std::vector<WallContactSlot>> spare_slots_;
   std::vector<char> wall_near_;
+  std::vector<std::uint8_t> bond_held_;  // per bond: 1 = passed by (mark_held_bonds)
+  int held_bonds_ = 0;
   double skin_ = 0;
   double true_mass_factor_ = 1;       // 1 / the mass scaling applied
   Vec3 weight_gravity_ = Vec3::Zero();  // gravity x true_mass_factor_: the true weight from model.mass

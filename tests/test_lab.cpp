@@ -158,3 +158,37 @@ TEST_CASE("Reduced radial compression, axial tension and shear runs fracture", "
     CHECK(r.bonds_intact_end == r.specimen.bonds - r.breaks);
   }
 }
+
+TEST_CASE("The bonds a tension grip holds are passed by, and the run is the same bit for bit", "[lab][clamp]") {
+  auto passed = stem::build_rig(tiny("tension"));
+  auto setup = tiny("tension");
+  setup.solver.pass_by_held_bonds = false;
+  auto updated = stem::build_rig(setup);
+  sim::Simulation& a = *passed.sim;
+  sim::Simulation& b = *updated.sim;
+  // the held bonds are those with both spheres in one grip
+  std::vector<int> in_clamp(a.model.size(), -1);
+  for (size_t c = 0; c < a.clamps.size(); ++c)
+    for (int p : a.clamps[c].particles) in_clamp[p] = static_cast<int>(c);
+  int inside = 0;
+  for (int k = 0; k < a.bond_model.size(); ++k)
+    inside += in_clamp[a.bond_model.i[k]] >= 0 && in_clamp[a.bond_model.i[k]] == in_clamp[a.bond_model.j[k]];
+  CHECK(inside > 0);
+  CHECK(a.held_bond_count() == inside);
+  CHECK(b.held_bond_count() == 0);
+  int k = 0;
+  while (passed.force() < 10 && k++ < 200000) {
+    a.step();
+    b.step();
+  }
+  REQUIRE(passed.force() >= 10);
+  bool same = updated.force() == passed.force();
+  for (int p = 0; p < a.model.size(); ++p) same = same && a.state.x[p] == b.state.x[p] && a.state.w[p] == b.state.w[p];
+  CHECK(same);
+  // what makes it exact: the two spheres of a held bond move alike and do not turn
+  double worst = 0;
+  for (int q = 0; q < b.bond_model.size(); ++q)
+    if (in_clamp[b.bond_model.i[q]] >= 0 && in_clamp[b.bond_model.i[q]] == in_clamp[b.bond_model.j[q]])
+      worst = std::max({worst, std::abs(b.bonds.fn[q]), b.bonds.ft[q].norm(), b.bonds.force_j[q].norm()});
+  CHECK(worst == 0.0);
+}
