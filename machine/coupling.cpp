@@ -18,18 +18,18 @@ BenchCoupling::BenchCoupling(Bench& bench, sim::Simulation& sim, int cutter_wall
   sim_.walls[wall_].external_motion = true;
   if (clamp_ >= 0) sim_.clamps[clamp_].external_motion = true;
   // the forces of prepare(), which the first sub-step's half kick uses
-  last_cutter_ = {sim_.walls[wall_].force, sim_.walls[wall_].torque};
-  if (clamp_ >= 0) last_carriage_.force = sim_.clamps[clamp_].force;
+  last_cutter_ = {sim_.walls[wall_].state.force, sim_.walls[wall_].state.torque};
+  if (clamp_ >= 0) last_carriage_.force = sim_.clamps[clamp_].state.force;
 }
 
 void BenchCoupling::advance(const std::function<void()>& after_substep) {
   sim::Wall& w = sim_.walls[wall_];
   const BodyState c = bench_.cutter();
-  w.origin = c.origin;
-  w.orientation = c.orientation;
-  w.velocity = c.velocity;
-  w.angular_velocity = c.angular_velocity;
-  if (clamp_ >= 0) sim_.clamps[clamp_].velocity = bench_.carriage().velocity;
+  w.state.origin = c.origin;
+  w.state.orientation = c.orientation;
+  w.state.velocity = c.velocity;
+  w.state.angular_velocity = c.angular_velocity;
+  if (clamp_ >= 0) sim_.clamps[clamp_].state.velocity = bench_.carriage().velocity;
   // trapezoid over the step's force evaluations: the one at its start and its end count half
   BodyLoad cut{0.5 * last_cutter_.force, 0.5 * last_cutter_.torque}, car{0.5 * last_carriage_.force, sim::Vec3::Zero()};
   for (int k = 1; k <= n_; ++k) {
@@ -38,13 +38,13 @@ void BenchCoupling::advance(const std::function<void()>& after_substep) {
     const double wt = k == n_ ? 0.5 : 1.0;
     // the wall's torque is about its origin, which moves with the sub-steps: carry it to the
     // body's centre at the start of the step, where Bullet applies it
-    const sim::Vec3 torque = w.torque + (w.origin - c.origin).cross(w.force);
-    cut.force += wt * w.force;
+    const sim::Vec3 torque = w.state.torque + (w.state.origin - c.origin).cross(w.state.force);
+    cut.force += wt * w.state.force;
     cut.torque += wt * torque;
-    if (clamp_ >= 0) car.force += wt * sim_.clamps[clamp_].force;
+    if (clamp_ >= 0) car.force += wt * sim_.clamps[clamp_].state.force;
     if (k == n_) {
-      last_cutter_ = {w.force, torque};
-      if (clamp_ >= 0) last_carriage_.force = sim_.clamps[clamp_].force;
+      last_cutter_ = {w.state.force, torque};
+      if (clamp_ >= 0) last_carriage_.force = sim_.clamps[clamp_].state.force;
     }
   }
   on_cutter_ = {cut.force / n_, cut.torque / n_};

@@ -89,8 +89,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   w.kind = sim::WallKind::mesh;
   w.material = 1;
   w.mesh = S.cutter_mesh;
-  w.origin = b.cutter_centre;
-  w.orientation = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), b.cutter_axis);
+  w.state.origin = b.cutter_centre;
+  w.state.orientation = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), b.cutter_axis);
   w.external_motion = true;
   // a cutter without teeth is a body of revolution about its local z: its spin moves no surface
   const sim::Revolution rev = sim::revolution_about(*S.cutter_mesh, sim::Vec3::UnitZ());
@@ -216,7 +216,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.rebuilds = static_cast<long>(s.rebuild_count);
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)
-    if (cw.mesh->contains(cw.orientation.inverse() * (x - cw.origin))) ++res.particles_inside_cutter;
+    if (cw.mesh->contains(cw.state.orientation.inverse() * (x - cw.state.origin))) ++res.particles_inside_cutter;
   // the faces, measured where the pieces started
   const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
                                        b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness);

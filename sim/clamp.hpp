@@ -17,14 +17,20 @@
 
 namespace sim {
 
+// What a clamp does while the run steps, apart from its configuration (docs/engine.md,
+// "Model and state").
+struct ClampState {
+  Vec3 velocity = Vec3::Zero();      // m/s, in the last step
+  Vec3 displacement = Vec3::Zero();  // m, since the start
+  Vec3 force = Vec3::Zero();         // N, on the clamp from the specimen, last step
+};
+
 struct Clamp {
+  // configuration: set by a builder (and add_clamp), constant while stepping
   std::string name;
   std::vector<int> particles;  // indices
   PrescribedMotion motion;     // translation only (motion.angular must be zero)
   bool external_motion = false;  // velocity set from outside each step (a coupled body of machine/)
-  Vec3 velocity = Vec3::Zero();      // m/s, in the last step
-  Vec3 displacement = Vec3::Zero();  // m, since the start
-  Vec3 force = Vec3::Zero();         // N, on the clamp from the specimen, last step
   double stiffness = 0;              // N/m per particle; 0: rigid
   // Rigid clamps: hold the particles' rotation too (true), or let them turn on their bonds
   // (false). A lattice sphere's spin is not the material's: a jaw grips the stem, not the spin
@@ -33,6 +39,8 @@ struct Clamp {
   double damping_ratio = 1.0;        // of each particle's spring (compliant clamps only)
   std::vector<Vec3> anchor;          // compliant: the particles' start positions (set by add_clamp)
   std::vector<double> damping;       // compliant: each spring's c = 2 zeta sqrt(k m), N s/m (set by add_clamp)
+
+  ClampState state;
 };
 
 }  // namespace sim

@@ -364,14 +364,14 @@ std::vector<std::array<int, 2>> H5Output::write_walls(long group, const Simulati
     if (w.kind != WallKind::mesh || !w.mesh) continue;
     names.push_back(w.name);
     hid_t g = H5Gcreate2(walls, w.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    write_1d(g, "origin", H5T_NATIVE_DOUBLE, std::vector<double>{w.origin.x(), w.origin.y(), w.origin.z()}, "m");
+    write_1d(g, "origin", H5T_NATIVE_DOUBLE, std::vector<double>{w.state.origin.x(), w.state.origin.y(), w.state.origin.z()}, "m");
     write_1d(g, "orientation_wxyz", H5T_NATIVE_DOUBLE,
-             std::vector<double>{w.orientation.w(), w.orientation.x(), w.orientation.y(), w.orientation.z()}, nullptr);
-    const Mat3 rot = w.orientation.toRotationMatrix();
+             std::vector<double>{w.state.orientation.w(), w.state.orientation.x(), w.state.orientation.y(), w.state.orientation.z()}, nullptr);
+    const Mat3 rot = w.state.orientation.toRotationMatrix();
     const auto& V = w.mesh->vertices();
     std::vector<Vec3> world(V.size());
     std::vector<int> keep(V.size(), -1);
-    for (size_t k = 0; k < V.size(); ++k) world[k] = rot * V[k] + w.origin;
+    for (size_t k = 0; k < V.size(); ++k) world[k] = rot * V[k] + w.state.origin;
     auto inside = [&](const Vec3& p) { return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all(); };
     std::vector<float> xyz;
     std::vector<std::int32_t> tri;

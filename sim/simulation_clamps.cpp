@@ -9,11 +9,11 @@ namespace sim {
 // The clamped particles move at the clamp's mid-step velocity (the drift then uses it).
 void Simulation::drive_clamps() {
   for (auto& c : clamps) {
-    if (!c.external_motion) c.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
-    c.displacement += c.velocity * dt;
+    if (!c.external_motion) c.state.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
+    c.state.displacement += c.state.velocity * dt;
     if (c.stiffness > 0) continue;  // compliant: pulled by its springs (clamp_springs)
     for (int p : c.particles) {
-      state.v[p] = c.velocity;
+      state.v[p] = c.state.velocity;
       if (c.lock_rotation) state.w[p].setZero();
     }
   }
@@ -27,11 +27,11 @@ void Simulation::clamp_springs() {
     Vec3 sum = Vec3::Zero();
     for (size_t k = 0; k < c.particles.size(); ++k) {
       const int p = c.particles[k];
-      const Vec3 f = c.stiffness * (c.anchor[k] + c.displacement - state.x[p]) + c.damping[k] * (c.velocity - state.v[p]);
+      const Vec3 f = c.stiffness * (c.anchor[k] + c.state.displacement - state.x[p]) + c.damping[k] * (c.state.velocity - state.v[p]);
       state.f[p] += f;
       sum -= f;
     }
-    c.force = sum;
+    c.state.force = sum;
   }
 }
 
@@ -44,7 +44,7 @@ void Simulation::read_clamps() {
       sum += state.f[p] - model.mass[p] * weight_gravity_;
       if (!external_force.empty()) sum -= external_force[p];
     }
-    c.force = sum;
+    c.state.force = sum;
   }
 }
 

@@ -54,10 +54,10 @@ void Simulation::pair_contacts() {
 void Simulation::wall_contacts() {
   for (size_t wi = 0; wi < walls.size(); ++wi) {
     Wall& w = walls[wi];
-    const long ns = static_cast<long>(w.slots.size());
+    const long ns = static_cast<long>(w.state.slots.size());
     auto& out = slot_out_[wi];
     parallel_for_dynamic(ns, w.kind == WallKind::mesh ? 16 : ns, [&](long s) {
-      WallContactSlot& slot = w.slots[s];
+      WallContactSlot& slot = w.state.slots[s];
       const int p = slot.particle;
       WallHit hits[4];
       const int nh = wall_hits(w, state.x[p], model.radius[p], hits);
@@ -78,7 +78,7 @@ void Simulation::wall_contacts() {
         o.f += co.force;
         o.t += (-a * n).cross(co.force) +
                rolling_torque(pp.mu_r, co.fn_abs, model.radius[p], state.w[p], model.inertia[p], dt);
-        o.wall_t += (hits[h].point - w.origin).cross(-co.force);
+        o.wall_t += (hits[h].point - w.state.origin).cross(-co.force);
         new_normal[h] = n;
         new_hist[h] = hist;
       }
@@ -88,14 +88,14 @@ void Simulation::wall_contacts() {
     });
     Vec3 wf = Vec3::Zero(), wt = Vec3::Zero();
     for (long s = 0; s < ns; ++s) {
-      const int p = w.slots[s].particle;
+      const int p = w.state.slots[s].particle;
       state.f[p] += out[s].f;
       state.t[p] += out[s].t;
       wf -= out[s].f;
       wt += out[s].wall_t;
     }
-    w.force = wf;
-    w.torque = wt;
+    w.state.force = wf;
+    w.state.torque = wt;
   }
 }
 

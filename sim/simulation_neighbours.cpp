@@ -14,14 +14,14 @@ void Simulation::move_walls() {
   for (auto& w : walls) {
     if (!w.external_motion) {
       const double f = w.motion.factor(t_mid);
-      w.velocity = f * w.motion.velocity;
-      w.angular_velocity = f * w.motion.angular;
+      w.state.velocity = f * w.motion.velocity;
+      w.state.angular_velocity = f * w.motion.angular;
     }
-    w.origin += w.velocity * dt;
-    w.displacement += w.velocity * dt;
-    const double wn = w.angular_velocity.norm();
+    w.state.origin += w.state.velocity * dt;
+    w.state.displacement += w.state.velocity * dt;
+    const double wn = w.state.angular_velocity.norm();
     if (wn > 0)
-      w.orientation = (Quat(Eigen::AngleAxisd(wn * dt, w.angular_velocity / wn)) * w.orientation).normalized();
+      w.state.orientation = (Quat(Eigen::AngleAxisd(wn * dt, w.state.angular_velocity / wn)) * w.state.orientation).normalized();
   }
 }
 
@@ -77,8 +77,8 @@ void Simulation::rebuild() {
   for (size_t wi = 0; wi < walls.size(); ++wi) {
     Wall& w = walls[wi];
     std::vector<WallContactSlot>& old = spare_slots_[wi];
-    old.swap(w.slots);
-    w.slots.clear();
+    old.swap(w.state.slots);
+    w.state.slots.clear();
     std::vector<char>& near = wall_near_;
     near.assign(n, 0);
     parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], skin_); });
@@ -89,11 +89,11 @@ void Simulation::rebuild() {
       s.particle = p;
       while (b < old.size() && old[b].particle < p) ++b;
       if (b < old.size() && old[b].particle == p) s = old[b];
-      w.slots.push_back(s);
+      w.state.slots.push_back(s);
     }
-    w.origin_at_build = w.origin;
-    w.orientation_at_build = w.orientation;
-    slot_out_[wi].assign(w.slots.size(), SlotOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    w.state.origin_at_build = w.state.origin;
+    w.state.orientation_at_build = w.state.orientation;
+    slot_out_[wi].assign(w.state.slots.size(), SlotOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   }
 }
 

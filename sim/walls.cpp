@@ -21,26 +21,26 @@ double Wall::moved_since_build() const {
   const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
                        : kind == WallKind::cylinder ? radius + half_length
                                                     : 0.0;
-  const Quat q = orientation * orientation_at_build.inverse();
+  const Quat q = state.orientation * state.orientation_at_build.inverse();
   const Vec3 axis_local = kind == WallKind::cylinder ? this->axis_local : spin_axis_local;
   double rotation = angle(q) * reach;
   if (axis_local.squaredNorm() > 0) {
     const double tolerance = kind == WallKind::cylinder ? 0.0 : spin_tolerance;
-    const Vec3 a = (orientation_at_build * axis_local).normalized();
+    const Vec3 a = (state.orientation_at_build * axis_local).normalized();
     const Vec3 along = q.vec().dot(a) * a;
     Quat twist(q.w(), along.x(), along.y(), along.z());
     twist = twist.norm() > 0 ? twist.normalized() : Quat::Identity();  // a half turn across the axis: no twist
     const Quat swing = q * twist.inverse();
     rotation = angle(swing) * reach + std::min(angle(twist) * reach, tolerance);
   }
-  return (origin - origin_at_build).norm() + rotation;
+  return (state.origin - state.origin_at_build).norm() + rotation;
 }
 
 // Analytic cylinder (rod or tube) of finite length; the end caps are not contact surfaces.
 static int cylinder_hit(const Wall& w, const Vec3& c, double r, double extra_length,
                         WallHit* out) {
-  const Vec3 a = w.orientation * w.axis_local;
-  const Vec3 rel = c - w.origin;
+  const Vec3 a = w.state.orientation * w.axis_local;
+  const Vec3 rel = c - w.state.origin;
   const double s = rel.dot(a);
   if (std::abs(s) > w.half_length + extra_length) return 0;
   const Vec3 radial = rel - s * a;
@@ -50,15 +50,15 @@ static int cylinder_hit(const Wall& w, const Vec3& c, double r, double extra_len
   const double gap = w.inside ? w.radius - rho : rho - w.radius;  // centre to surface
   const double overlap = r - gap;
   if (overlap <= 0 || gap <= -r) return 0;
-  out[0] = {w.origin + s * a + w.radius * u, w.inside ? Vec3(-u) : u, overlap};
+  out[0] = {w.state.origin + s * a + w.radius * u, w.inside ? Vec3(-u) : u, overlap};
   return 1;
 }
 
 int wall_hits(const Wall& w, const Vec3& c, double r, WallHit* out) {
   switch (w.kind) {
     case WallKind::plane: {
-      const Vec3 n = w.orientation * w.normal_local;
-      const double dist = (c - w.origin).dot(n);
+      const Vec3 n = w.state.orientation * w.normal_local;
+      const double dist = (c - w.state.origin).dot(n);
       if (dist >= r || dist <= -r) return 0;
       out[0] = {c - dist * n, n, r - dist};
       return 1;
@@ -67,7 +67,7 @@ int wall_hits(const Wall& w, const Vec3& c, double r, WallHit* out) {
       return cylinder_hit(w, c, r, 0.0, out);
     case WallKind::mesh: {
       thread_local std::vector<TriangleHit> hits;
-      w.mesh->sphere_contacts(w.orientation.toRotationMatrix(), w.origin, c, r, hits);
+      w.mesh->sphere_contacts(w.state.orientation.toRotationMatrix(), w.state.origin, c, r, hits);
       int n = 0;
       for (const auto& h : hits) {
         if (n == 4) break;
@@ -82,7 +82,7 @@ int wall_hits(const Wall& w, const Vec3& c, double r, WallHit* out) {
 bool wall_near(const Wall& w, const Vec3& c, double r, double margin) {
   switch (w.kind) {
     case WallKind::plane: {
-      const double dist = (c - w.origin).dot(w.orientation * w.normal_local);
+      const double dist = (c - w.state.origin).dot(w.state.orientation * w.normal_local);
       return dist < r + margin && dist > -r;
     }
     case WallKind::cylinder: {
@@ -90,7 +90,7 @@ bool wall_near(const Wall& w, const Vec3& c, double r, double margin) {
       return cylinder_hit(w, c, r + margin, margin, h) > 0;
     }
     case WallKind::mesh:
-      return w.mesh->near(w.orientation.toRotationMatrix(), w.origin, c, r, margin);
+      return w.mesh->near(w.state.orientation.toRotationMatrix(), w.state.origin, c, r, margin);
   }
   return false;
 }

@@ -32,17 +32,33 @@ struct WallContactSlot {
   Vec3 hist[4];
 };
 
+// What a wall does while the run steps (the stages write it; a coupled body of machine/ sets
+// its pose and velocity each step): apart from the wall's configuration, as a particle's
+// ParticleState is apart from its ParticleModel (docs/engine.md, "Model and state").
+struct WallState {
+  // pose: origin and orientation; velocity: of the origin, and angular about it. A builder
+  // sets the pose at the start.
+  Vec3 origin = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  // load cell: what the particles do to the wall in the last step (N, and N m about origin)
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+  Vec3 displacement = Vec3::Zero();   // of the origin since the start, m
+  // contact history and neighbour bookkeeping (rebuilt with the particle pair list)
+  std::vector<WallContactSlot> slots;
+  Vec3 origin_at_build = Vec3::Zero();
+  Quat orientation_at_build = Quat::Identity();
+};
+
 struct Wall {
+  // configuration: set by a builder, constant while stepping
   std::string name;
   WallKind kind = WallKind::plane;
   int material = 0;
   bool external_motion = false;  // pose and velocity set by a coupled body each step
   PrescribedMotion motion;
-  // pose: origin and orientation; velocity: of the origin, and angular about it
-  Vec3 origin = Vec3::Zero();
-  Quat orientation = Quat::Identity();
-  Vec3 velocity = Vec3::Zero();
-  Vec3 angular_velocity = Vec3::Zero();
   // local geometry
   Vec3 normal_local = Vec3::UnitZ();  // plane: contact side
   Vec3 axis_local = Vec3::UnitY();    // cylinder: axis
@@ -55,17 +71,12 @@ struct Wall {
   Vec3 spin_axis_local = Vec3::Zero();
   double spin_tolerance = 0;
   std::shared_ptr<TriangleMesh> mesh;
-  // load cell: what the particles do to the wall in the last step (N, and N m about origin)
-  Vec3 force = Vec3::Zero();
-  Vec3 torque = Vec3::Zero();
-  Vec3 displacement = Vec3::Zero();   // of the origin since the start, m
-  // neighbour bookkeeping (rebuilt with the particle pair list)
-  std::vector<WallContactSlot> slots;
-  Vec3 origin_at_build = Vec3::Zero();
-  Quat orientation_at_build = Quat::Identity();
+
+  WallState state;
+
   // The wall's travel since the last build, bounded from above (m).
   double moved_since_build() const;
-  Vec3 point_velocity(const Vec3& p) const { return velocity + angular_velocity.cross(p - origin); }
+  Vec3 point_velocity(const Vec3& p) const { return state.velocity + state.angular_velocity.cross(p - state.origin); }
 };
 
 // Geometric contacts of a sphere with a wall, up to 4 (analytic walls give at most 1).

@@ -36,7 +36,7 @@ LabRig build_bending_rig(const LabSetup& setup) {
     for (const auto& v : B.indenter_mesh->vertices()) zmin = std::min(zmin, v.z());
     ind.kind = sim::WallKind::mesh;
     ind.mesh = B.indenter_mesh;
-    ind.origin = {0, 0, rig.specimen.z_max + T.gap - zmin};
+    ind.state.origin = {0, 0, rig.specimen.z_max + T.gap - zmin};
   }
   rig.direction = -sim::Vec3::UnitZ();
   ind.motion = crosshead_motion(setup, rig.direction);

@@ -9,7 +9,7 @@ sim::Wall rod_wall(const std::string& name, const sim::Vec3& at, double radius, 
   w.name = name;
   w.kind = sim::WallKind::cylinder;
   w.material = kSteel;
-  w.origin = at;
+  w.state.origin = at;
   w.axis_local = sim::Vec3::UnitY();
   w.radius = radius;
   w.half_length = half_length;
@@ -21,7 +21,7 @@ sim::Wall plate_wall(const std::string& name, const sim::Vec3& at, const sim::Ve
   w.name = name;
   w.kind = sim::WallKind::plane;
   w.material = kSteel;
-  w.origin = at;
+  w.state.origin = at;
   w.normal_local = normal.normalized();
   return w;
 }
@@ -31,7 +31,7 @@ sim::Wall box_wall(const std::string& name, const sim::Vec3& centre, const sim::
   w.name = name;
   w.kind = sim::WallKind::mesh;
   w.material = kSteel;
-  w.origin = centre;
+  w.state.origin = centre;
   w.mesh = sim::make_box_mesh(half_extents);
   return w;
 }

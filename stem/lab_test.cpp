@@ -23,19 +23,19 @@ const std::vector<sim::CurveColumn>& lab_curve_columns() {
 const char* lab_test_name(LabTest t) { return lab_test_info(t).name; }
 
 double LabRig::displacement() const {
-  const sim::Vec3 d = load_wall >= 0 ? sim->walls[load_wall].displacement : sim->clamps[load_clamp].displacement;
+  const sim::Vec3 d = load_wall >= 0 ? sim->walls[load_wall].state.displacement : sim->clamps[load_clamp].state.displacement;
   return d.dot(direction);
 }
 
 double LabRig::force() const {
-  const sim::Vec3 f = load_wall >= 0 ? sim->walls[load_wall].force : sim->clamps[load_clamp].force;
+  const sim::Vec3 f = load_wall >= 0 ? sim->walls[load_wall].state.force : sim->clamps[load_clamp].state.force;
   return -f.dot(direction);
 }
 
 double LabRig::reaction() const {
   sim::Vec3 f = sim::Vec3::Zero();
-  for (int w : reaction_walls) f += sim->walls[w].force;
-  for (int c : reaction_clamps) f += sim->clamps[c].force;
+  for (int w : reaction_walls) f += sim->walls[w].state.force;
+  for (int c : reaction_clamps) f += sim->clamps[c].state.force;
   return f.dot(direction) - weight_along();
 }
 

@@ -30,6 +30,10 @@ const std::map<std::string, std::string>& factor_keys() {
       {"lambda", "bond.softening_ratio"},
       // bond crushing, sigma_c,max / sigma_max (docs/physics.md, "Bond crushing")
       {"c_crush", "bond.compressive_strength_ratio"},
+      // the bark's contact modulus (Hertz-Mindlin, docs/scenario.md, "[tissue.*]"), Pa
+      {"E_phloem", "tissue.phloem.youngs_modulus"},
+      // Hankinson's exponent of the bond normal strength (docs/stem.md, "Bond families")
+      {"n_sigma", "bond.hankinson_exponent.normal_strength"},
       // tied pairs: the primary key here, its follower set by set_factor
       {"k_L", "bond.normal_stiffness"}, {"k_T", "bond.across_grain.normal_stiffness_ratio"}};
   return keys;
@@ -51,7 +55,7 @@ void check_factor_symbol(const std::string& table, const std::string& symbol) {
   if (!factor_keys().count(symbol))
     throw sim::UserError(table + ": factor '" + symbol +
                          "' is not one stemcut can set (x1..x6, kn, ks, sigma_max, tau_max, Rb, kn_T, ks_T, sigma_T, tau_T, Rb_T, "
-                         "lambda, c_crush, k_L, k_T)");
+                         "lambda, c_crush, E_phloem, n_sigma, k_L, k_T)");
 }
 
 void set_path(toml::table& t, const std::string& dotted, double v) {

@@ -27,7 +27,7 @@ inline sim::Wall plane_wall(const sim::Vec3& point, const sim::Vec3& normal, int
   w.name = "plane";
   w.kind = sim::WallKind::plane;
   w.material = material;
-  w.origin = point;
+  w.state.origin = point;
   w.normal_local = normal.normalized();
   return w;
 }

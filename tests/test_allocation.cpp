@@ -51,6 +51,6 @@ TEST_CASE("A warmed-up rebuild allocates nothing: a bonded block flying past a w
   const std::int64_t rebuilds = s.rebuild_count - rebuilds_before;
   INFO("rebuilds in the window: " << rebuilds << ", allocations: " << allocated);
   REQUIRE(rebuilds >= 3);
-  REQUIRE(!s.walls[0].slots.empty());
+  REQUIRE(!s.walls[0].state.slots.empty());
   CHECK(allocated == 0);
 }

@@ -34,11 +34,11 @@ TEST_CASE("Momentum balance: internal forces cancel, before and after bonds brea
   for (int k = 0; k < 60000 && s.total_breaks < 60; ++k) {
     s.step();
     sim::Vec3 external = mass * s.settings.gravity, total = sim::Vec3::Zero();
-    for (const auto& w : s.walls) external -= w.force;
+    for (const auto& w : s.walls) external -= w.state.force;
     for (const auto& f : s.state.f) total += f;
     impulse += 0.5 * s.dt * (external_before + external);
     external_before = external;
-    peak = std::max(peak, s.walls[rig.load_wall].force.z());
+    peak = std::max(peak, s.walls[rig.load_wall].state.force.z());
     worst_force_gap = std::max(worst_force_gap, (total - external).norm());
     max_contacts = std::max(max_contacts, s.contact_count());
   }

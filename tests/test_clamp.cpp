@@ -22,11 +22,11 @@ TEST_CASE("Compliant clamp: a sphere under a constant load settles at F / k, and
   const double period = 2 * sim::kPi * std::sqrt(s.model.mass[p] / k);
   while (s.time < 20 * period) s.step();
   CHECK(s.state.x[p].x() == Approx(F / k).epsilon(1e-4));
-  CHECK(s.clamps[ci].force.x() == Approx(F).epsilon(1e-4));
+  CHECK(s.clamps[ci].state.force.x() == Approx(F).epsilon(1e-4));
   // the clamp moves at 0.1 m/s: the sphere follows and, its damper tied to the anchor, ends
   // where the anchor is
   s.clamps[ci].external_motion = true;
-  s.clamps[ci].velocity = sim::Vec3(0, 0.1, 0);
+  s.clamps[ci].state.velocity = sim::Vec3(0, 0.1, 0);
   const double t0 = s.time;
   while (s.time < t0 + 20 * period) s.step();
   CHECK(s.state.x[p].y() == Approx(0.1 * (s.time - t0)).epsilon(1e-4));

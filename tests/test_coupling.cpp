@@ -41,7 +41,7 @@ TEST_CASE("A sphere pressed on the spinning cutter's face: friction along the su
   s.prepare();
   for (int k = 0; k < 3000; ++k) s.step();  // long enough for the tangential spring to reach sliding
   // the clamp reads what the cutter does to the held sphere; the wall, what the sphere does to it
-  const Vec3 f = s.clamps[0].force, on_wall = s.walls[0].force;
+  const Vec3 f = s.clamps[0].state.force, on_wall = s.walls[0].state.force;
   CHECK((f + on_wall).norm() < 1e-9 * on_wall.norm());
   const double N = -f.z();  // the face pushes the sphere down (-z, out of the disc)
   REQUIRE(N > 0);

@@ -79,7 +79,7 @@ TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[e
     setup.test.ramp_time = 0;
     auto rig = stem::build_rig(setup);
     for (int k = 0; k < 1500; ++k) rig.sim->step();
-    return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.load_wall].force);
+    return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.load_wall].state.force);
   };
   const auto a = run(1), b = run(1), c = run(2);
   REQUIRE(a.second.z() > 0);  // the indenter is pressing on the stem

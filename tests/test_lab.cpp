@@ -100,7 +100,7 @@ TEST_CASE("Action equals reaction at every wall fixture (bending rods, compressi
       without.walls.erase(without.walls.begin() + static_cast<long>(w));
       without.prepare();
       const sim::Vec3 on_stem = f_all - total_particle_force(without);
-      const sim::Vec3 load_cell = all.walls[w].force;
+      const sim::Vec3 load_cell = all.walls[w].state.force;
       INFO(name << " fixture " << all.walls[w].name << ": on the stem " << on_stem.transpose() << " N, load cell "
                 << load_cell.transpose() << " N");
       CHECK((on_stem + load_cell).norm() <= 1e-3 * std::max(1e-9, load_cell.norm()));
@@ -133,15 +133,15 @@ TEST_CASE("Action equals reaction at the tension grips: each reads the bonds tha
       ++n;
     }
     INFO(s.clamps[c].name << ": " << n << " crossing bonds carry " << crossing.transpose() << " N, load cell "
-                          << s.clamps[c].force.transpose() << " N");
+                          << s.clamps[c].state.force.transpose() << " N");
     CHECK(n > 10);
     CHECK(crossing.norm() > 5);
-    CHECK((crossing - s.clamps[c].force).norm() <= 1e-3 * crossing.norm());
+    CHECK((crossing - s.clamps[c].state.force).norm() <= 1e-3 * crossing.norm());
   }
   // and the two grips are pulled equally and oppositely, up to the specimen's inertia in this
   // fast reduced run (1 m/s)
-  CHECK(s.clamps[0].force.x() > 5);
-  CHECK(s.clamps[0].force.x() == Approx(-s.clamps[1].force.x()).epsilon(0.05));
+  CHECK(s.clamps[0].state.force.x() > 5);
+  CHECK(s.clamps[0].state.force.x() == Approx(-s.clamps[1].state.force.x()).epsilon(0.05));
 }
 
 TEST_CASE("Reduced radial compression, axial tension and shear runs fracture", "[lab]") {

@@ -45,7 +45,7 @@ TEST_CASE("Density scaling: the step grows by sqrt(s), the true weight is what t
   CHECK(scaled.s.bond_model.c_n[2] == Approx(4 * c0).epsilon(1e-12));
   // settle (local damping 0.7), then the hook carries the chain's true weight
   for (int k = 0; k < 40000; ++k) scaled.s.step();
-  CHECK(scaled.s.clamps[scaled.clamp].force.z() == Approx(-scaled.true_weight).epsilon(1e-4));
+  CHECK(scaled.s.clamps[scaled.clamp].state.force.z() == Approx(-scaled.true_weight).epsilon(1e-4));
   // and the static stretch is the true weight's: the same as the unscaled chain's
   for (int k = 0; k < 160000; ++k) plain.s.step();
   const double drop_plain = plain.s.state.x[5].z(), drop_scaled = scaled.s.state.x[5].z();

@@ -28,7 +28,7 @@ TEST_CASE("Sliding sphere: friction force at the Coulomb limit, then rolling at 
   const double g = 9.81;
   // slip phase: |F_t| / F_n = mu and dv/dt = -mu g
   for (int k = 0; k < 2000; ++k) s.step();
-  const sim::Vec3 f = -s.walls[0].force;  // what the wall does to the sphere
+  const sim::Vec3 f = -s.walls[0].state.force;  // what the wall does to the sphere
   INFO("Ft/Fn = " << std::abs(f.x()) / f.z());
   CHECK(std::abs(f.x()) / f.z() == Approx(mu).epsilon(0.005));
   const double t_slip = 2.0 * v0 / (7.0 * mu * g);  // v = v0 - mu g t meets w R = 5/2 mu g t
