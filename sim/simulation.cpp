@@ -172,23 +172,24 @@ TimeStepReport Simulation::prepare() {
   if (!(dt > 0) || !std::isfinite(dt)) throw UserError("no valid time step could be formed");
   double rmax = 0;
   for (double rr : model.radius) rmax = std::max(rmax, rr);
-  skin_ = settings.skin > 0 ? settings.skin : 0.2 * rmax;
-  slot_out_.assign(walls.size(), {});
+  scratch_.skin = settings.skin > 0 ? settings.skin : 0.2 * rmax;
+  scratch_.slot_out.assign(walls.size(), {});
   rebuild();
   // Forces at t = 0, so that the first half kick uses them.
   zero_forces();
-  pair_contacts();
-  wall_contacts();
-  clamp_springs();
-  gather_and_kick(false);  // bonds start stress-free: zero
-  read_clamps();
+  pair_contacts(model, materials, state, dt, contacts_, scratch_);
+  wall_contacts(model, materials, walls, dt, state, scratch_);
+  clamp_springs(clamps, state);
+  // bonds start stress-free: zero
+  gather_and_kick(model, bond_model, bonds, contacts_, scratch_, settings.local_damping, dt, false, state);
+  read_clamps(model, state, weight_gravity_, external_force, clamps);
   return r;
 }
 
 void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
-  drive_clamps();
+  drive_clamps(clamps, state, time, dt);
   // Stage 1: first half kick and drift (velocity Verlet); the forces, once used, restart
   // from gravity and the external loads; and how far the spheres moved since the last build.
   const double d2max = parallel_max(n, [&](long p) {
@@ -196,26 +197,27 @@ void Simulation::step() {
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
     state.x[p] += dt * state.v[p];
     reset_force(p);
-    return (state.x[p] - x_at_build_[p]).squaredNorm();
+    return (state.x[p] - scratch_.x_at_build[p]).squaredNorm();
   });
   // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
-  move_walls();
+  move_walls(walls, time, dt);
   // A sphere that moved more than 1000 skins since the last neighbour build (d^2 > 1e6 skin^2)
   // has blown up: say so now, before the neighbour search chases it.
-  if (!(d2max < 1e6 * skin_ * skin_)) check_blow_up(true);
-  maybe_rebuild(std::sqrt(d2max));
+  const double skin = scratch_.skin;
+  if (!(d2max < 1e6 * skin * skin)) check_blow_up(true);
+  if (needs_rebuild(walls, scratch_, std::sqrt(d2max))) rebuild();
   // Stage 3: forces at the new positions. The incremental laws use the mid-step velocities,
   // which makes their displacement increments exact: v_half dt = x(t+dt) - x(t).
-  pair_contacts();
-  wall_contacts();
-  clamp_springs();
+  pair_contacts(model, materials, state, dt, contacts_, scratch_);
+  wall_contacts(model, materials, walls, dt, state, scratch_);
+  clamp_springs(clamps, state);
   new_breaks.clear();
   update_bonds(bond_model, bonds, state, dt, step_count + 1, time + dt, model, new_breaks,
                held_bonds_ ? bond_held_.data() : nullptr);
   total_breaks += static_cast<std::int64_t>(new_breaks.size());
   // Stage 4: gather, damping, second half kick.
-  gather_and_kick(true);
-  read_clamps();
+  gather_and_kick(model, bond_model, bonds, contacts_, scratch_, settings.local_damping, dt, true, state);
+  read_clamps(model, state, weight_gravity_, external_force, clamps);
   ++step_count;
   time += dt;
   if (step_count % settings.check_interval == 0) check_blow_up();
@@ -228,9 +230,16 @@ double Simulation::kinetic_energy() const {
   return e;
 }
 
-int Simulation::contact_count() const {
+int Simulation::contact_count() const { return contacts_.touching(); }
+
+void Simulation::rebuild() {
+  ++rebuild_count;
+  rebuild_neighbours(model, state, walls, contacts_, scratch_);
+}
+
+int PairContacts::touching() const {
   int c = 0;
-  for (auto t : pair_touch_) c += t;
+  for (auto t : touch) c += t;
   return c;
 }
 

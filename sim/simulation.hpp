@@ -10,6 +10,7 @@
 #include "sim/material.hpp"
 #include "sim/neighbor_grid.hpp"
 #include "sim/particles.hpp"
+#include "sim/stages.hpp"
 #include "sim/walls.hpp"
 
 namespace sim {
@@ -82,11 +83,6 @@ class Simulation {
   double true_mass(int p) const { return model.mass[p] * true_mass_factor_; }
 
  private:
-  void move_walls();
-  void drive_clamps();
-  void read_clamps();
-  void clamp_springs();
-  void maybe_rebuild(double max_displacement);
   void rebuild();
   void zero_forces();
   void apply_mass_scaling();
@@ -96,32 +92,14 @@ class Simulation {
     if (!external_force.empty()) state.f[p] += external_force[p];
     state.t[p].setZero();
   }
-  void pair_contacts();
-  void wall_contacts();
-  void gather_and_kick(bool kick);
   void check_blow_up(bool displaced = false);
 
-  NeighborGrid grid_;
-  std::vector<std::pair<int, int>> pairs_;
-  std::vector<Vec3> pair_hist_;
-  std::vector<Vec3> pair_force_j_, pair_torque_i_, pair_torque_j_;
-  std::vector<std::uint8_t> pair_touch_;
-  std::vector<int> pair_csr_start_, pair_csr_;
-  std::vector<Vec3> x_at_build_;
-  // rebuild()'s spare storage, kept between rebuilds (the last pair list and history, scratch)
-  std::vector<std::pair<int, int>> spare_pairs_;
-  std::vector<Vec3> spare_hist_;
-  std::vector<std::uint8_t> spare_touch_;
-  std::vector<int> csr_fill_;
-  std::vector<std::vector<WallContactSlot>> spare_slots_;
-  std::vector<char> wall_near_;
+  PairContacts contacts_;  // the pair list and its contact history (sim/stages.hpp)
+  StepScratch scratch_;    // what one stage leaves for the next, and the rebuild's spares
   std::vector<std::uint8_t> bond_held_;  // per bond: 1 = passed by (mark_held_bonds)
   int held_bonds_ = 0;
-  double skin_ = 0;
   double true_mass_factor_ = 1;       // 1 / the mass scaling applied
   Vec3 weight_gravity_ = Vec3::Zero();  // gravity x true_mass_factor_: the true weight from model.mass
-  struct SlotOut { Vec3 f, t, wall_t; };
-  std::vector<std::vector<SlotOut>> slot_out_;
 };
 
 }  // namespace sim

@@ -1,13 +1,11 @@
 // The clamps' stage of a step: their prescribed motion, the springs of a compliant clamp, and
 // their load cells read back (sim/clamp.hpp).
-#include "sim/simulation.hpp"
-
-#include "sim/parallel.hpp"
+#include "sim/stages.hpp"
 
 namespace sim {
 
 // The clamped particles move at the clamp's mid-step velocity (the drift then uses it).
-void Simulation::drive_clamps() {
+void drive_clamps(std::vector<Clamp>& clamps, ParticleState& state, double time, double dt) {
   for (auto& c : clamps) {
     if (!c.external_motion) c.state.velocity = c.motion.factor(time + 0.5 * dt) * c.motion.velocity;
     c.state.displacement += c.state.velocity * dt;
@@ -21,7 +19,7 @@ void Simulation::drive_clamps() {
 
 // Compliant clamps: each particle's spring-damper to its anchor, at the new positions; the
 // velocities are the mid-step ones, as for the other incremental laws.
-void Simulation::clamp_springs() {
+void clamp_springs(std::vector<Clamp>& clamps, ParticleState& state) {
   for (auto& c : clamps) {
     if (!(c.stiffness > 0)) continue;
     Vec3 sum = Vec3::Zero();
@@ -36,12 +34,13 @@ void Simulation::clamp_springs() {
 }
 
 // Load cell: the force on the clamped particles less their own weight and external loads.
-void Simulation::read_clamps() {
+void read_clamps(const ParticleModel& model, const ParticleState& state, const Vec3& weight,
+                 const std::vector<Vec3>& external_force, std::vector<Clamp>& clamps) {
   for (auto& c : clamps) {
     if (c.stiffness > 0) continue;  // its springs' reaction, from clamp_springs
     Vec3 sum = Vec3::Zero();
     for (int p : c.particles) {
-      sum += state.f[p] - model.mass[p] * weight_gravity_;
+      sum += state.f[p] - model.mass[p] * weight;
       if (!external_force.empty()) sum -= external_force[p];
     }
     c.state.force = sum;

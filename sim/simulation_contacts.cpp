@@ -1,6 +1,7 @@
 // The contacts' stage of a step: sphere-sphere and sphere-wall forces (Hertz-Mindlin with
 // rolling friction, docs/physics.md), written per pair and gathered per particle later.
 #include "sim/simulation.hpp"
+#include "sim/stages.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,20 +17,26 @@ void Simulation::zero_forces() {
   parallel_for(model.size(), [&](long p) { reset_force(p); });
 }
 
-void Simulation::pair_contacts() {
-  const long np = static_cast<long>(pairs_.size());
+void pair_contacts(const ParticleModel& model, const MaterialTable& materials, const ParticleState& state,
+                   double dt, PairContacts& contacts, StepScratch& scratch) {
+  const long np = static_cast<long>(contacts.pairs.size());
+  auto& touch = contacts.touch;
+  auto& hist = contacts.hist;
+  auto& force_j = scratch.pair_force_j;
+  auto& torque_i = scratch.pair_torque_i;
+  auto& torque_j = scratch.pair_torque_j;
   parallel_for(np, [&](long k) {
-    const int i = pairs_[k].first, j = pairs_[k].second;
+    const int i = contacts.pairs[k].first, j = contacts.pairs[k].second;
     const Vec3 d = state.x[j] - state.x[i];
     const double ri = model.radius[i], rj = model.radius[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= (ri + rj) * (ri + rj)) {
-      if (pair_touch_[k]) {
-        pair_touch_[k] = 0;
-        pair_hist_[k].setZero();
-        pair_force_j_[k].setZero();
-        pair_torque_i_[k].setZero();
-        pair_torque_j_[k].setZero();
+      if (touch[k]) {
+        touch[k] = 0;
+        hist[k].setZero();
+        force_j[k].setZero();
+        torque_i[k].setZero();
+        torque_j[k].setZero();
       }
       return;
     }
@@ -41,21 +48,23 @@ void Simulation::pair_contacts() {
     const PairProps& pp = materials.pair(model.material[i], model.material[j]);
     ContactInput in{n, delta, vrel, ri * rj / (ri + rj),
                     model.mass[i] * model.mass[j] / (model.mass[i] + model.mass[j])};
-    pair_touch_[k] = 1;
-    const ContactOutput out = hertz_mindlin(in, pp, dt, pair_hist_[k]);
-    pair_force_j_[k] = out.force;
-    pair_torque_j_[k] = (-aj * n).cross(out.force) +
+    touch[k] = 1;
+    const ContactOutput out = hertz_mindlin(in, pp, dt, hist[k]);
+    force_j[k] = out.force;
+    torque_j[k] = (-aj * n).cross(out.force) +
                         rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
-    pair_torque_i_[k] = (ai * n).cross(-out.force) +
+    torque_i[k] = (ai * n).cross(-out.force) +
                         rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
   });
 }
 
-void Simulation::wall_contacts() {
+void wall_contacts(const ParticleModel& model, const MaterialTable& materials, std::vector<Wall>& walls,
+                   double dt, ParticleState& state, StepScratch& scratch) {
+  using SlotOut = StepScratch::SlotOut;
   for (size_t wi = 0; wi < walls.size(); ++wi) {
     Wall& w = walls[wi];
     const long ns = static_cast<long>(w.state.slots.size());
-    auto& out = slot_out_[wi];
+    auto& out = scratch.slot_out[wi];
     parallel_for_dynamic(ns, w.kind == WallKind::mesh ? 16 : ns, [&](long s) {
       WallContactSlot& slot = w.state.slots[s];
       const int p = slot.particle;

@@ -1,6 +1,7 @@
 // The integration stage of a step: each particle's forces gathered from its pairs, walls and
 // bonds, and the velocity-Verlet kick; the blow-up check (docs/engine.md).
 #include "sim/simulation.hpp"
+#include "sim/stages.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,20 +10,24 @@
 
 namespace sim {
 
-void Simulation::gather_and_kick(bool kick) {
+void gather_and_kick(const ParticleModel& model, const BondModel& bond_model, const BondState& bonds,
+                     const PairContacts& contacts, const StepScratch& scratch, double local_damping,
+                     double dt, bool kick, ParticleState& state) {
   // One pass per particle: the pair and bond results of this step (written per pair and per
   // bond, so no two threads ever add to one particle), local damping, the second half kick.
   const int n = model.size();
-  const double a = settings.local_damping;
+  const double a = local_damping;
   const double h = 0.5 * dt;
   const bool bonded = !bond_model.csr_start.empty();
+  const auto& csr_start = scratch.pair_csr_start;
+  const auto& csr = scratch.pair_csr;
   parallel_for(n, [&](long p) {
     Vec3 f = state.f[p], t = state.t[p];
-    for (int q = pair_csr_start_[p]; q < pair_csr_start_[p + 1]; ++q) {
-      const int k = pair_csr_[q];
-      if (!pair_touch_[k]) continue;
-      if (pairs_[k].second == p) { f += pair_force_j_[k]; t += pair_torque_j_[k]; }
-      else { f -= pair_force_j_[k]; t += pair_torque_i_[k]; }
+    for (int q = csr_start[p]; q < csr_start[p + 1]; ++q) {
+      const int k = csr[q];
+      if (!contacts.touch[k]) continue;
+      if (contacts.pairs[k].second == p) { f += scratch.pair_force_j[k]; t += scratch.pair_torque_j[k]; }
+      else { f -= scratch.pair_force_j[k]; t += scratch.pair_torque_i[k]; }
     }
     if (bonded)
       for (int q = bond_model.csr_start[p]; q < bond_model.csr_start[p + 1]; ++q) {

@@ -2,6 +2,7 @@
 // when anything has moved by more than the skin allows (Verlet lists with a skin), the contact
 // history carried across a rebuild.
 #include "sim/simulation.hpp"
+#include "sim/stages.hpp"
 
 #include <algorithm>
 
@@ -9,7 +10,7 @@
 
 namespace sim {
 
-void Simulation::move_walls() {
+void move_walls(std::vector<Wall>& walls, double time, double dt) {
   const double t_mid = time + 0.5 * dt;
   for (auto& w : walls) {
     if (!w.external_motion) {
@@ -25,63 +26,70 @@ void Simulation::move_walls() {
   }
 }
 
-void Simulation::maybe_rebuild(double dmax) {
+bool needs_rebuild(const std::vector<Wall>& walls, const StepScratch& scratch, double dmax) {
   double wmax = 0;
   for (const auto& w : walls) wmax = std::max(wmax, w.moved_since_build());
-  if (2 * dmax >= skin_ || dmax + wmax >= skin_) rebuild();
+  return 2 * dmax >= scratch.skin || dmax + wmax >= scratch.skin;
 }
 
-void Simulation::rebuild() {
-  ++rebuild_count;
+void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, std::vector<Wall>& walls,
+                        PairContacts& contacts, StepScratch& scratch) {
+  using SlotOut = StepScratch::SlotOut;
+  auto& pairs = contacts.pairs;
+  auto& hist = contacts.hist;
+  auto& touch = contacts.touch;
   // New pair list; carry the tangential history of pairs that persist (both lists sorted).
   // The last list becomes the spare and the spare the new one: once warmed up, a rebuild
   // reuses their storage and allocates nothing (tests/test_allocation.cpp).
-  std::vector<std::pair<int, int>>& old_pairs = spare_pairs_;
-  old_pairs.swap(pairs_);
-  std::vector<Vec3>& old_hist = spare_hist_;
-  old_hist.swap(pair_hist_);
-  std::vector<std::uint8_t>& old_touch = spare_touch_;
-  old_touch.swap(pair_touch_);
-  grid_.build(state.x, model.radius, skin_, pairs_);
-  const size_t np = pairs_.size();
-  pair_hist_.assign(np, Vec3::Zero());
-  pair_touch_.assign(np, 0);
+  std::vector<std::pair<int, int>>& old_pairs = scratch.spare_pairs;
+  old_pairs.swap(pairs);
+  std::vector<Vec3>& old_hist = scratch.spare_hist;
+  old_hist.swap(hist);
+  std::vector<std::uint8_t>& old_touch = scratch.spare_touch;
+  old_touch.swap(touch);
+  scratch.grid.build(state.x, model.radius, scratch.skin, pairs);
+  const size_t np = pairs.size();
+  hist.assign(np, Vec3::Zero());
+  touch.assign(np, 0);
   for (size_t a = 0, b = 0; a < np && b < old_pairs.size();) {
-    if (pairs_[a] == old_pairs[b]) {
-      pair_hist_[a] = old_hist[b];
-      pair_touch_[a] = old_touch[b];
+    if (pairs[a] == old_pairs[b]) {
+      hist[a] = old_hist[b];
+      touch[a] = old_touch[b];
       ++a; ++b;
-    } else if (pairs_[a] < old_pairs[b]) {
+    } else if (pairs[a] < old_pairs[b]) {
       ++a;
     } else {
       ++b;
     }
   }
-  pair_force_j_.assign(np, Vec3::Zero());
-  pair_torque_i_.assign(np, Vec3::Zero());
-  pair_torque_j_.assign(np, Vec3::Zero());
+  scratch.pair_force_j.assign(np, Vec3::Zero());
+  scratch.pair_torque_i.assign(np, Vec3::Zero());
+  scratch.pair_torque_j.assign(np, Vec3::Zero());
   const int n = model.size();
-  pair_csr_start_.assign(n + 1, 0);
-  for (auto [i, j] : pairs_) { ++pair_csr_start_[i + 1]; ++pair_csr_start_[j + 1]; }
-  for (int p = 0; p < n; ++p) pair_csr_start_[p + 1] += pair_csr_start_[p];
-  pair_csr_.resize(2 * np);
-  std::vector<int>& fill = csr_fill_;
-  fill.assign(pair_csr_start_.begin(), pair_csr_start_.end() - 1);
+  auto& csr_start = scratch.pair_csr_start;
+  auto& csr = scratch.pair_csr;
+  csr_start.assign(n + 1, 0);
+  for (auto [i, j] : pairs) { ++csr_start[i + 1]; ++csr_start[j + 1]; }
+  for (int p = 0; p < n; ++p) csr_start[p + 1] += csr_start[p];
+  csr.resize(2 * np);
+  std::vector<int>& fill = scratch.csr_fill;
+  fill.assign(csr_start.begin(), csr_start.end() - 1);
   for (size_t k = 0; k < np; ++k) {
-    pair_csr_[fill[pairs_[k].first]++] = static_cast<int>(k);
-    pair_csr_[fill[pairs_[k].second]++] = static_cast<int>(k);
+    csr[fill[pairs[k].first]++] = static_cast<int>(k);
+    csr[fill[pairs[k].second]++] = static_cast<int>(k);
   }
-  x_at_build_ = state.x;
+  scratch.x_at_build = state.x;
   // Wall candidate lists: particles within the skin of each wall, history kept by particle.
-  spare_slots_.resize(walls.size());
+  scratch.spare_slots.resize(walls.size());
+  scratch.slot_out.resize(walls.size());
   for (size_t wi = 0; wi < walls.size(); ++wi) {
     Wall& w = walls[wi];
-    std::vector<WallContactSlot>& old = spare_slots_[wi];
+    std::vector<WallContactSlot>& old = scratch.spare_slots[wi];
     old.swap(w.state.slots);
     w.state.slots.clear();
-    std::vector<char>& near = wall_near_;
+    std::vector<char>& near = scratch.wall_near;
     near.assign(n, 0);
-    parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], skin_); });
+    parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], scratch.skin); });
     size_t b = 0;
     for (int p = 0; p < n; ++p) {
       if (!near[p]) continue;
@@ -93,7 +101,7 @@ void Simulation::rebuild() {
     }
     w.state.origin_at_build = w.state.origin;
     w.state.orientation_at_build = w.state.orientation;
-    slot_out_[wi].assign(w.state.slots.size(), SlotOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    scratch.slot_out[wi].assign(w.state.slots.size(), SlotOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   }
 }
 
