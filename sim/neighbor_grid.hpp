@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour search in O(N): a uniform cell grid with a Verlet skin. Pairs (i < j) whose
 // surfaces are closer than `skin` are listed; the list stays valid until some particle has
-// moved more than skin / 2 since the build (Simulation::maybe_rebuild checks it each step).
+// moved more than skin / 2 since the build (needs_rebuild in sim/stages.hpp checks it each step).
 #include <utility>
 #include <vector>
 

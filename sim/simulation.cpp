@@ -109,8 +109,8 @@ void Simulation::apply_mass_scaling() {
 // A bond whose two spheres one rigid clamp holds with their rotation locked: every step both
 // get the clamp's velocity and zero spin (drive_clamps), so the bond's relative velocity and
 // spin are exactly zero and its incremental forces never leave zero; its stiffness still
-// counts in the stable step. Passing it by saves its update (the dog-bone's grips hold about
-// a fifth of its bonds) and changes no result by a bit. Only a bond at rest is passed by (one
+// counts in the stable step. Passing it by saves its update (the dog-bone's grips hold over
+// a quarter of its bonds) and changes no result by a bit. Only a bond at rest is passed by (one
 // that carries a force from earlier steps, before a clamp was added, is not).
 void Simulation::mark_held_bonds() {
   const int nb = bond_model.size();
