@@ -173,7 +173,6 @@ TimeStepReport Simulation::prepare() {
   double rmax = 0;
   for (double rr : model.radius) rmax = std::max(rmax, rr);
   scratch_.skin = settings.skin > 0 ? settings.skin : 0.2 * rmax;
-  scratch_.slot_out.assign(walls.size(), {});
   rebuild();
   // Forces at t = 0, so that the first half kick uses them.
   zero_forces();
@@ -237,10 +236,5 @@ void Simulation::rebuild() {
   rebuild_neighbours(model, state, walls, contacts_, scratch_);
 }
 
-int PairContacts::touching() const {
-  int c = 0;
-  for (auto t : touch) c += t;
-  return c;
-}
 
 }  // namespace sim

@@ -8,7 +8,6 @@
 #include "sim/bonds.hpp"
 #include "sim/clamp.hpp"
 #include "sim/material.hpp"
-#include "sim/neighbor_grid.hpp"
 #include "sim/particles.hpp"
 #include "sim/stages.hpp"
 #include "sim/walls.hpp"

@@ -17,6 +17,12 @@ void Simulation::zero_forces() {
   parallel_for(model.size(), [&](long p) { reset_force(p); });
 }
 
+int PairContacts::touching() const {
+  int c = 0;
+  for (auto t : touch) c += t;
+  return c;
+}
+
 void pair_contacts(const ParticleModel& model, const MaterialTable& materials, const ParticleState& state,
                    double dt, PairContacts& contacts, StepScratch& scratch) {
   const long np = static_cast<long>(contacts.pairs.size());
