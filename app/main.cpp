@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   auto* c_run = cli.add_subcommand("run", "run a scenario file (TOML) and report its results");
   c_run->add_option("file", run.file, "scenario file")->required();
   c_run->add_option("--out", run.out, "output folder (default: out/<run.name>)");
+  c_run->add_option("--parameters", run.parameters,
+                    "a parameter file (scenarios/parameters/*.toml) replacing the scenario's [material], [contact], "
+                    "[bond] and [tissue], as `validate --parameters` does; --set applies after it");
   c_run->add_option("--set", run.set, "override a scenario key: key=value (TOML value; repeatable), e.g. "
                                       "--set 'coupling.bullet_step=\"0.05 ms\"'");
   c_run->add_flag("--rate-check", run.rate_check,

@@ -22,29 +22,64 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
   std::vector<Observation> obs;
   for (const auto& g : rows) {
     if (g.feature == "scatter_cv" || g.feature == "diameter_exponent" || !std::isfinite(g.measured)) continue;
-    Observation o{g.test, g.feature, g.unit, g.measured, NAN, false};
+    Observation o{g.test, g.feature, g.unit, g.measured, NAN, false, {}};
     if (std::isfinite(g.measured_sd) && g.measured_sd > 0) {
-      o.scale = g.measured_sd;
+      // The model predicts the specimens' mean, so a feature's noise is the mean's standard
+      // error, sd / sqrt(n) (a published sd without its n: the sd itself, conservatively).
+      o.scale = g.n >= 2 ? g.measured_sd / std::sqrt(static_cast<double>(g.n)) : g.measured_sd;
+      if (g.feature == "drops" && g.n >= 2) o.scale = std::max(o.scale, 1.0 / std::sqrt(static_cast<double>(g.n)));
       o.scale_from_sd = true;
+      o.correlation = g.correlation;
     } else {
       o.scale = default_cv * std::abs(g.measured);
       if (g.feature == "drops") o.scale = std::max(o.scale, 1.0);  // a count: at least one drop
     }
+    if (g.feature == "toe" || g.feature == "displacement_at_peak") o.scale = std::max(o.scale, kDisplacementResolution_mm);
     if (o.scale > 0) obs.push_back(o);
   }
   return obs;
 }
 
 double misfit(const Prediction& p, const std::vector<Observation>& obs) {
-  double J = 0;
-  for (const auto& o : obs) {
+  // The standardised residuals, grouped by test (features of one test share the specimens).
+  std::map<std::string, std::vector<int>> by_test;
+  std::vector<double> z(obs.size());
+  for (size_t i = 0; i < obs.size(); ++i) {
+    const Observation& o = obs[i];
     double v = NAN;
     if (auto t = p.find(o.test); t != p.end())
       if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
     // A feature the prediction lacks (no linear phase found, say) counts as 3 sd off: a
     // model that loses a measured feature is penalised, not excused.
-    const double r = std::isfinite(v) ? (v - o.measured) / o.scale : 3.0;
-    J += r * r;
+    z[i] = std::isfinite(v) ? (v - o.measured) / o.scale : 3.0;
+    by_test[o.test].push_back(static_cast<int>(i));
+  }
+  double J = 0;
+  for (const auto& [test, idx] : by_test) {
+    const int m = static_cast<int>(idx.size());
+    Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
+    Eigen::VectorXd zt(m);
+    bool correlated = false;
+    for (int a = 0; a < m; ++a) {
+      zt(a) = z[idx[a]];
+      const auto& ca = obs[idx[a]].correlation;
+      for (int b = 0; b < m; ++b) {
+        if (a == b) continue;
+        if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
+          R(a, b) = (1 - kCorrelationShrinkage) * r->second;
+          correlated = true;
+        }
+      }
+    }
+    if (!correlated) {
+      J += zt.squaredNorm();
+      continue;
+    }
+    R = 0.5 * (R + R.transpose());  // r(a, b) and r(b, a) come from the same pairs; exact symmetry
+    // Pairwise correlations over different subsets of specimens (columns for some, curves for
+    // others) need not make a positive definite R: then the features count as independent.
+    const Eigen::LLT<Eigen::MatrixXd> llt(R);
+    J += llt.info() == Eigen::Success ? zt.dot(llt.solve(zt)) : zt.squaredNorm();
   }
   return J;
 }

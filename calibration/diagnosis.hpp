@@ -3,9 +3,10 @@
 // base model's simulated curves, the material effects' simulated levels and the measured
 // features in; each effect's fit, its held-out misfit, its evidence and the verdict out.
 //
-// The misfit of a prediction is J = sum_i r_i^2, r_i = (predicted_i - measured_i) / s_i, over the
-// measured features i (s_i: the specimens' sd, else default_cv x |measured|): a chi-square when
-// the specimens' scatter is the noise. Each effect's parameters are fitted by minimising J inside
+// The misfit of a prediction is J = sum over tests of z^T R^-1 z, z_i = (predicted_i -
+// measured_i) / s_i, over the measured features i (s_i: the standard error of the specimens'
+// mean, sd / sqrt(n), else default_cv x |measured|; R: the features' correlation over the
+// specimens, shrunk): a chi-square when the specimens' scatter is the noise. Each effect's parameters are fitted by minimising J inside
 // the prior box (NLopt BOBYQA from several starts). The evidence charges for parameters as the
 // Bayesian information criterion does: evidence = (J_base - J_fit) - k ln n. The held-out misfit
 // is cross-validated: each feature (or fold of features) predicted by the fit to the others.
@@ -28,8 +29,17 @@ std::map<std::string, double> curve_feature_values(const Curve& c, const CurveFe
 struct Observation {
   std::string test, feature, unit;
   double measured = 0, scale = 0;
-  bool scale_from_sd = false;  // else default_cv x |measured|
+  bool scale_from_sd = false;  // sd / sqrt(n) of the specimens; else default_cv x |measured|
+  std::map<std::string, double> correlation;  // r with the same test's other features (the gap map's)
 };
+// The shrinkage of the features' correlation towards none: the misfit weighs a test's residuals
+// by the inverse of R = (1 - kCorrelationShrinkage) R_specimens + kCorrelationShrinkage I. Ten
+// specimens cannot pin eight features' correlations; shrinkage keeps R well conditioned
+// (its smallest eigenvalue at least this).
+inline constexpr double kCorrelationShrinkage = 0.3;
+// A displacement feature is not known better than a testing machine's crosshead resolves it: the
+// scale of the toe and the displacement at peak is at least this, mm.
+inline constexpr double kDisplacementResolution_mm = 1e-3;
 // The gap map's rows with a measured value, except the scatter and the diameter exponent (the
 // base runs the nominal specimen only).
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv);

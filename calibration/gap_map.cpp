@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "calibration/sample_correlation.hpp"
+
 namespace calibration {
 
 namespace {
@@ -68,6 +70,7 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
     const CurveFeatures sim = curve_features(st.displacement, st.force, settings);
     // The measured specimens' features: from the columns where given, else from their curves.
     std::map<std::string, std::vector<double>> values;
+    std::vector<std::map<std::string, double>> per_specimen;  // of the specimens (not a summary row)
     std::vector<double> diameters, peaks;
     bool summary = false;
     double summary_sd = NAN;
@@ -80,13 +83,18 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         peaks.push_back(s.peak);
       }
       values["peak"].push_back(s.peak);
+      std::map<std::string, double> own;
+      if (!s.summary && std::isfinite(s.peak)) own["peak"] = s.peak;
       CurveFeatures c{};
       if (s.has_curve) {
         c = curve_features(s.curve.displacement, s.curve.force, settings);
       }
       auto add = [&](const char* name, double column, double from_curve) {
         const double v = std::isfinite(column) ? column : (s.has_curve ? from_curve : NAN);
-        if (std::isfinite(v)) values[name].push_back(v);
+        if (std::isfinite(v)) {
+          values[name].push_back(v);
+          own[name] = v;
+        }
       };
       add("linear_slope", s.slope * 1e-3, c.linear_slope * 1e-3);
       add("displacement_at_peak", s.displacement_at_peak * 1e3, c.displacement_at_peak * 1e3);
@@ -97,6 +105,7 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         add("residual", NAN, c.residual);
         add("energy_to_peak", NAN, c.energy_to_peak * 1e3);
       }
+      if (!s.summary) per_specimen.push_back(std::move(own));
     }
     std::map<std::string, double> sim_value = feature_values(sim);
     sim_value["scatter_cv"] = 100 * st.peak_cv;
@@ -141,6 +150,19 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         if (!std::isfinite(r.simulated)) r.note = "not found on the simulated curve";
       }
       if (!why_not.empty()) r.note = why_not + (r.note.empty() ? "" : "; " + r.note);
+      for (const auto& [other, unit2] : gap_features()) {
+        (void)unit2;
+        if (other == feature) continue;
+        std::vector<double> x, y;
+        for (const auto& sp : per_specimen) {
+          const auto a = sp.find(feature), b = sp.find(other);
+          if (a != sp.end() && b != sp.end()) {
+            x.push_back(a->second);
+            y.push_back(b->second);
+          }
+        }
+        if (const double rho = correlation(x, y); std::isfinite(rho)) r.correlation[other] = rho;
+      }
       if (std::isfinite(r.measured) && std::isfinite(r.simulated)) {
         if (r.measured != 0) r.rel_error_pct = 100 * (r.simulated - r.measured) / std::abs(r.measured);
         if (std::isfinite(r.measured_sd) && r.measured_sd > 0) r.z = (r.simulated - r.measured) / r.measured_sd;

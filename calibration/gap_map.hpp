@@ -29,6 +29,9 @@ struct GapRow {
   double rel_error_pct = 0;         // 100 (simulated - measured) / measured
   double z = 0;                     // (simulated - measured) / measured_sd
   std::string note;                 // why a value is missing, or where it comes from
+  // Pearson's r with the test's other features, over the specimens that give both (at least
+  // 3): one thicker or stronger specimen raises its peak, slope and energy together.
+  std::map<std::string, double> correlation;
 };
 
 // The features, in the order of the map's columns: name and unit.

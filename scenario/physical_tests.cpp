@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "calibration/csv.hpp"
+#include "calibration/sample_correlation.hpp"
 #include "sim/types.hpp"
 #include "stem/lab_registry.hpp"
 
@@ -47,13 +48,6 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-  const Stats sa = stats(a), sb = stats(b);
-  if (!(sa.sd > 0) || !(sb.sd > 0)) return std::numeric_limits<double>::quiet_NaN();
-  double c = 0;
-  for (size_t k = 0; k < a.size(); ++k) c += (a[k] - sa.mean) * (b[k] - sb.mean);
-  return c / ((a.size() - 1) * sa.sd * sb.sd);
-}
+double correlation(const std::vector<double>& a, const std::vector<double>& b) { return calibration::correlation(a, b); }
 
 }  // namespace scenario

@@ -152,7 +152,7 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
   std::ostringstream md;
   md << "# stemcut gap: the diagnosis\n\n" << header << "\n\n";
   md << "Misfit J = sum of ((simulated - measured) / s)^2 over " << d.n
-     << " measured features (s: the specimens' sd, else " << sim::fmt("%.0f", 100 * in.default_cv)
+     << " measured features (s: the standard error of the specimens' mean, sd / sqrt(n), else " << sim::fmt("%.0f", 100 * in.default_cv)
      << " % of the measured value); evidence = the fall of J less k ln n for k fitted parameters (BIC). "
         "Held out: each feature predicted by the fit to the others.\n\n";
   md << "## 1. Where the gap lies\n\nThe base model's misfit is J = " << num(d.base_misfit) << " on " << d.n

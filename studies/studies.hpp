@@ -11,6 +11,7 @@ namespace studies {
 // stemcut run FILE: one scenario (studies/lab_run.cpp).
 struct RunArgs {
   std::string file, out;
+  std::string parameters;        // a parameter file replacing [material], [contact], [bond], [tissue] (as validate's)
   std::vector<std::string> set;  // key=value overrides
   bool rate_check = false;
   int threads = 0;

@@ -117,6 +117,13 @@ add_test(NAME regression.isotropic_compression_curve_is_unchanged
   COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/isotropic_compression.toml --threads 1 --out '${ISO_OUT}' >/dev/null && cmp '${ISO_OUT}/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve.csv'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# `stemcut run --parameters`: the wood scenario with the isotropic parameter file laid over it is the
+# isotropic scenario, byte for byte (the same stored curve as above).
+set(ISO_PAR_OUT ${PROJECT_BINARY_DIR}/test_out/isotropic_compression_by_parameters)
+add_test(NAME cli.run_with_a_parameter_file_is_that_scenario
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/compression.toml --parameters scenarios/parameters/isotropic.toml --threads 1 --out '${ISO_PAR_OUT}' >/dev/null 2>&1 && cmp '${ISO_PAR_OUT}/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve.csv'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The stem as wood: a bad grain ratio, Hankinson exponent, Weibull shape, softening or compressive strength ratio is one clear error naming
 # the file and the key, before any output exists.
 foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' = 1.5: out of range: must be > 0 and <= 1"

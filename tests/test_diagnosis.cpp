@@ -2,6 +2,7 @@
 // transform against its analytic law, and the diagnosis on synthetic data whose effect is known
 // (no simulation: the base curves are made here).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "calibration/diagnosis.hpp"
@@ -125,8 +126,53 @@ TEST_CASE("the diagnosis finds a withheld fixture compliance and its magnitude",
   REQUIRE(d.significant);
   REQUIRE(d.answer == "fixture_compliance");
   const EffectFit& best = d.ranked.front();
-  for (const auto& p : best.parameters) REQUIRE(p.value == Approx(3.0).epsilon(0.1));  // mm/kN
+  // Within the issue's 25 %: bending's compliance is confounded with the specimens' 3 %
+  // displacement scatter (0.35 mm of 3.1 mm at the peak), the other three are within 2 %.
+  for (const auto& p : best.parameters) REQUIRE(p.value == Approx(3.0).epsilon(0.25));  // mm/kN
   REQUIRE(best.heldout_after < 0.4 * best.heldout_before);
+}
+
+TEST_CASE("the fitted fixture compliance over eight sets of specimens: within 25 %, typically 10 %", "[diagnosis]") {
+  const auto& fc = require_effect("fixture_compliance", "test");
+  std::map<std::string, Curve> truth = base_tests();
+  for (auto& [t, c] : truth) c = apply_transform(fc, {3e-6}, c, ctx);
+  std::vector<double> worst;  // per seed, the largest relative error over the four tests
+  for (int seed = 1; seed <= 8; ++seed) {
+    const Diagnosis d = diagnose(input_for(truth, {"fixture_compliance"}, seed));
+    double e = 0;
+    for (const auto& p : d.ranked.front().parameters) e = std::max(e, std::abs(p.value / 3.0 - 1));
+    worst.push_back(e);
+  }
+  std::sort(worst.begin(), worst.end());
+  CHECK(worst.back() < 0.25);
+  CHECK(0.5 * (worst[3] + worst[4]) < 0.10);  // the median
+}
+
+TEST_CASE("a feature's noise is the standard error of the specimens' mean", "[diagnosis]") {
+  const DiagnosisInput in = input_for(base_tests(), {}, 3);
+  int checked = 0;
+  for (const auto& o : in.observations) {
+    if (o.test != "radial_compression" || o.feature != "peak") continue;
+    // 10 specimens with 5 % force scatter: their sd is about 65 N, the mean's error about 21 N
+    REQUIRE(o.scale_from_sd);
+    CHECK(o.scale > 0.025 * 1300 / std::sqrt(10.0));
+    CHECK(o.scale < 0.1 * 1300 / std::sqrt(10.0));
+    // one force factor per specimen scales its peak and its energy alike
+    REQUIRE(o.correlation.count("energy_to_peak"));
+    CHECK(o.correlation.at("energy_to_peak") > 0.8);
+    CHECK(o.correlation.at("energy_to_peak") <= 1.0);
+    ++checked;
+  }
+  REQUIRE(checked == 1);
+}
+
+TEST_CASE("a diameter 3 % off, inside the specimens' 5 % scatter, is found from their mean", "[diagnosis]") {
+  const auto& di = require_effect("diameter", "test");
+  std::map<std::string, Curve> truth = base_tests();
+  for (auto& [t, c] : truth) c = apply_transform(di, {1.03}, c, ctx);
+  const Diagnosis d = diagnose(input_for(truth, {"fixture_compliance", "sensor_lowpass", "diameter", "rate"}, 5));
+  REQUIRE(d.answer == "diameter");
+  REQUIRE(d.ranked.front().parameters.front().value == Approx(1.03).epsilon(0.01));
 }
 
 TEST_CASE("the diagnosis answers none when the data are the base model with noise", "[diagnosis]") {
@@ -164,3 +210,4 @@ TEST_CASE("a material effect: the surrogate through simulated levels recovers th
   REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.035).epsilon(0.1));
   (void)an;
 }
+
