@@ -112,6 +112,12 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   b.compressive_strength_ratio = r.number("bond.compressive_strength_ratio", 0.0, {0, 20, false, false});
   read_grain(r, b.grain);
   b.scatter_seed = static_cast<std::uint64_t>(r.integer("bond.scatter_seed", 1, 0, 2147483647));
+  // The bond values belong to the stem packing's sphere size unless the file says otherwise; a
+  // packing of other spheres (the dog-bone's neck, a finer cutting stem) gets them carried over
+  // by BondSpec::scaled_to. In read_bond, so that lab and cutting scenarios take the same
+  // parameter files.
+  b.reference_radius = r.quantity("bond.reference_particle_radius", Dim::length, stem::CylinderSpec{}.particle_radius,
+                                  Range::positive());
 }
 
 static void read_loading(ScenarioReader& r, stem::LoadingSpec& t) {
@@ -199,9 +205,6 @@ stem::LabSetup read_lab_setup(ScenarioReader& r) {
   else read_stem_geometry(r, s.geometry);
   read_materials(r, s.materials);
   read_bond(r, s.bond);
-  // the bond values belong to the stem packing's sphere size unless the scenario says otherwise
-  s.bond.reference_radius = r.quantity("bond.reference_particle_radius", Dim::length, stem::CylinderSpec{}.particle_radius,
-                                       Range::positive());
   read_solver(r, s.solver);
   read_loading(r, s.test);
   // each test's own keys: the one place besides stem/lab_registry.cpp that names the tests

@@ -149,8 +149,12 @@ int gap_selftest(const GapSelftestArgs& a) {
           for (const auto& p : f.parameters) {
             int idx = 0;
             while (cs.truth->parameters[idx].name != p.name) ++idx;
-            const double t = cs.values[idx] * cs.truth->parameters[idx].to_unit;
-            mag = std::max(mag, 100 * std::abs(p.value - t) / std::abs(t));
+            const auto& ep = cs.truth->parameters[idx];
+            const double t = cs.values[idx] * ep.to_unit;
+            // A transform's magnitude is its distance from "absent" (a diameter scale 1.027 is a
+            // 2.7 % effect, not 102.7 %); a material parameter's, its value (a ratio, a shape).
+            const double size = cs.truth->kind == calibration::EffectKind::transform ? t - ep.none * ep.to_unit : t;
+            mag = std::max(mag, 100 * std::abs(p.value - t) / std::abs(size));
           }
           fall = f.heldout_before > 0 ? 100 * (f.heldout_before - f.heldout_after) / f.heldout_before : NAN;
           ev_truth = f.evidence;

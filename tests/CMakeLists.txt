@@ -222,6 +222,12 @@ add_test(NAME cli.cutting_clamp_grip_surface_holds_the_outer_ring
 add_test(NAME cli.cutting_top_clamp_holds_the_free_end_too
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_clamp_grip.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out top
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The cutting scenarios take the lab tests' parameter files (the joint set's reference_particle_radius
+# included): the reduced cut runs to the end with it, and run.h5's scenario text records the overlay.
+set(CUT_PAR_OUT ${PROJECT_BINARY_DIR}/test_out/cutting_joint_wood)
+add_test(NAME cli.cutting_takes_the_joint_parameter_file
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/cutting.toml --parameters scenarios/parameters/joint_wood.toml --threads 1 --out '${CUT_PAR_OUT}' >/dev/null 2>&1 && grep -q '^status,complete' '${CUT_PAR_OUT}/summary.csv' && h5dump -A '${CUT_PAR_OUT}/run.h5' | grep -q 'parameters from scenarios/parameters/joint_wood.toml'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cutting_top_clamp_past_the_cut_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'cutting.top_clamp_length': the top clamp must end above the cut plane"
           ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --out ${PROJECT_BINARY_DIR}/test_out/top_bad --set "cutting.top_clamp_length=\"40 mm\""
