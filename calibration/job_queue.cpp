@@ -1,10 +1,13 @@
 #include "calibration/job_queue.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +20,32 @@ extern char** environ;
 namespace calibration {
 
 namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop(int sig) { g_stop_signal = sig; }
+
+// SIGINT and SIGTERM caught while the queue runs (and the previous handlers back after it), so
+// that a stopped study stops its children too instead of leaving them to run on unseen.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -59,7 +88,21 @@ std::vector<JobOutcome> run_jobs(const std::vector<Job>& jobs, int parallel, con
     ++finished;
     if (on_finish) on_finish(out[k], finished, total);
   };
+  const StopSignals stop_signals;
   while (next < jobs.size() || !running.empty()) {
+    if (g_stop_signal) {
+      // Stopped: the running children get SIGTERM and are waited for (a validation child stops
+      // with exit 130 before it writes its validation.csv, so `done` will not take it for done).
+      const int sig = g_stop_signal;
+      for (const auto& [pid, k] : running) kill(pid, SIGTERM);
+      for (const auto& [pid, k] : running) {
+        int status = 0;
+        while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+      }
+      throw sim::UserError("stopped by signal " + std::to_string(sig) + " with " + std::to_string(running.size()) +
+                           " run(s) going: they were stopped too; the same command resumes from the finished ones");
+    }
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       const size_t k = next++;
       out[k].id = jobs[k].id;
@@ -77,8 +120,13 @@ std::vector<JobOutcome> run_jobs(const std::vector<Job>& jobs, int parallel, con
       running[pid] = k;
     }
     if (running.empty()) continue;
+    // Polled, so that a stop signal that reaches another thread is seen within 50 ms.
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid == 0 || (pid < 0 && errno == EINTR)) {
+      usleep(50000);
+      continue;
+    }
     if (pid < 0) break;
     auto it = running.find(pid);
     if (it == running.end()) continue;
