@@ -64,7 +64,8 @@ double misfit(const Prediction& p, const std::vector<Observation>& obs) {
       zt(a) = z[idx[a]];
       const auto& ca = obs[idx[a]].correlation;
       for (int b = 0; b < m; ++b) {
-        if (a == b) continue;
+        // only between two features scaled by the specimens (the default-cv ones have no sample)
+        if (a == b || !obs[idx[a]].scale_from_sd || !obs[idx[b]].scale_from_sd) continue;
         if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
           R(a, b) = (1 - kCorrelationShrinkage) * r->second;
           correlated = true;
