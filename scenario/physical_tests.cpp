@@ -1,10 +1,8 @@
 #include "scenario/physical_tests.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "calibration/csv.hpp"
-#include "calibration/sample_correlation.hpp"
 #include "sim/types.hpp"
 #include "stem/lab_registry.hpp"
 
@@ -47,7 +45,5 @@ Stats stats(const std::vector<double>& v) {
   s.sd = s.n > 1 ? std::sqrt(q / (s.n - 1)) : 0.0;
   return s;
 }
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) { return calibration::correlation(a, b); }
 
 }  // namespace scenario

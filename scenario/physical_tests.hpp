@@ -22,7 +22,5 @@ struct Stats {
   int n = 0;
 };
 Stats stats(const std::vector<double>& v);
-// Pearson correlation (NaN when fewer than 3 points or a constant series).
-double correlation(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace scenario

@@ -44,6 +44,9 @@ class ScenarioReader {
   // [bond], [contact], [material]); `allowed` lists the tables it may hold. Errors about
   // those keys then name the parameter file.
   void overlay(const std::string& path, const std::vector<std::string>& allowed);
+  // overlay() with a parameter file (scenarios/parameters/*.toml): the tables it may hold,
+  // [bond], [contact], [material] and [tissue] (`validate --parameters`, `run --parameters`).
+  void overlay_parameters(const std::string& path) { overlay(path, {"bond", "contact", "material", "tissue"}); }
   // `key=value` from the command line (`stemcut run --set`): the value as TOML (a number, or a
   // quoted string such as "0.05 ms"; a bare word is taken as a string). It replaces or adds
   // that key; the scenario text records it.

@@ -220,7 +220,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
 
 int run_scenario(const RunArgs& a) {
   scenario::ScenarioReader reader(a.file);
-  if (!a.parameters.empty()) reader.overlay(a.parameters, {"bond", "contact", "material", "tissue"});
+  if (!a.parameters.empty()) reader.overlay_parameters(a.parameters);
   for (const auto& kv : a.set) reader.set(kv);  // after the parameter file: a --set refines it
   const std::string name = reader.string("run.name", std::string("run"));
   if (reader.has("run.test") && reader.string("run.test", std::nullopt) == "cutting")

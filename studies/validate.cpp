@@ -17,6 +17,7 @@
 #include "stem/lab_registry.hpp"
 #include "scenario/lab_scenario.hpp"
 #include "scenario/physical_tests.hpp"
+#include "calibration/sample_correlation.hpp"
 #include "stem/lab_registry.hpp"
 
 namespace studies {
@@ -72,7 +73,7 @@ int validate(const ValidateArgs& a) {
     TestRow t;
     t.scenario = a.scenarios + "/" + f;
     scenario::ScenarioReader r(t.scenario);
-    if (!a.parameters.empty()) r.overlay(a.parameters, {"bond", "contact", "material", "tissue"});
+    if (!a.parameters.empty()) r.overlay_parameters(a.parameters);
     t.name = r.string("run.name", std::string("run"));
     t.setup = scenario::read_lab_setup(r);
     r.check_all_used();
@@ -200,7 +201,7 @@ int validate(const ValidateArgs& a) {
            << s.peak() << "," << s.force_scale << "," << (s.result.fractured ? 1 : 0) << "," << t.name << "/" << dir << "\n";
       }
       const scenario::Stats P = scenario::stats(fp), S = scenario::stats(fs);
-      const double rp = scenario::correlation(d, fp), rs = scenario::correlation(d, fs), rp2 = scenario::correlation(d2, fp), rs2 = scenario::correlation(d2, fs);
+      const double rp = calibration::correlation(d, fp), rs = calibration::correlation(d, fs), rp2 = calibration::correlation(d2, fp), rs2 = calibration::correlation(d2, fs);
       md << "| " << stem::lab_test_name(t.setup.kind) << " | " << P.n << " | " << sim::fixed(P.mean) << " +- " << sim::fixed(P.sd)
          << " | " << sim::fixed(S.mean) << " +- " << sim::fixed(S.sd) << " | " << sim::fixed(rp, 3) << " | " << sim::fixed(rs, 3) << " | "
          << sim::fixed(rp2, 3) << " | " << sim::fixed(rs2, 3) << " |\n";

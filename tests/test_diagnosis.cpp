@@ -8,6 +8,7 @@
 #include "calibration/diagnosis.hpp"
 #include "calibration/effects.hpp"
 #include "calibration/gap_map.hpp"
+#include "calibration/sample_correlation.hpp"
 #include "calibration/synthetic_data.hpp"
 #include "sim/types.hpp"
 
@@ -146,6 +147,14 @@ TEST_CASE("the fitted fixture compliance over eight sets of specimens: within 25
   std::sort(worst.begin(), worst.end());
   CHECK(worst.back() < 0.25);
   CHECK(0.5 * (worst[3] + worst[4]) < 0.10);  // the median
+}
+
+TEST_CASE("Pearson's r: +1 and -1 on lines, NaN without spread or pairs", "[diagnosis]") {
+  CHECK(correlation({1, 2, 3, 4}, {3, 5, 7, 9}) == Approx(1.0));
+  CHECK(correlation({1, 2, 3, 4}, {4, 3, 2, 1}) == Approx(-1.0));
+  CHECK(correlation({1, 2, 3, 4}, {1, 3, 2, 4}) == Approx(0.8));  // sum of products 4 over 5
+  CHECK(std::isnan(correlation({1, 2, 3}, {5, 5, 5})));
+  CHECK(std::isnan(correlation({1, 2}, {1, 2})));
 }
 
 TEST_CASE("a feature's noise is the standard error of the specimens' mean", "[diagnosis]") {

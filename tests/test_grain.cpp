@@ -282,7 +282,7 @@ TEST_CASE("Calibration factors: the across-grain ratios and the softening ratio 
   const std::string out = (std::filesystem::temp_directory_path() / "stemcut_test_sigma_T.toml").string();
   studies::write_parameter_file(out, "scenarios/parameters/wood.toml", {{"sigma_T", 0.03}, {"lambda", 2.5}, {"c_crush", 1.5}}, "# test\n");
   scenario::ScenarioReader r("scenarios/tests/reduced/compression.toml");
-  r.overlay(out, {"bond", "contact", "material", "tissue"});
+  r.overlay_parameters(out);
   const auto setup = scenario::read_lab_setup(r);
   CHECK(setup.bond.grain.sigma.ratio == 0.03);
   CHECK(setup.bond.softening == 2.5);  // the softening ratio as a factor
@@ -295,7 +295,7 @@ TEST_CASE("Calibration factors: the tied k_L and k_T set their followers by the 
   const std::string out = (std::filesystem::temp_directory_path() / "stemcut_test_k_tied.toml").string();
   studies::write_parameter_file(out, "scenarios/parameters/wood.toml", {{"k_L", 2.0e13}, {"k_T", 0.08}}, "# test\n");
   scenario::ScenarioReader r("scenarios/tests/reduced/compression.toml");
-  r.overlay(out, {"bond", "contact", "material", "tissue"});
+  r.overlay_parameters(out);
   const auto setup = scenario::read_lab_setup(r);
   CHECK(setup.bond.kn == 2.0e13);
   CHECK(setup.bond.ks == Approx(2.0e13 / (2 * (1 + 0.4))).epsilon(1e-12));  // nu = 0.4, the stem's

@@ -82,7 +82,7 @@ TEST_CASE("Bending with a mesh indenter (FCL) gives the analytic rod's curve", "
   // the wood set, whose cross-section is ten times softer, the indenter's local shape matters:
   // the 71-facet rod gave a 17 % lower peak and a 21 % higher slope; docs/stem.md.)
   scenario::ScenarioReader r("scenarios/tests/reduced/bending.toml");
-  r.overlay("scenarios/parameters/isotropic.toml", {"bond", "contact", "material", "tissue"});
+  r.overlay_parameters("scenarios/parameters/isotropic.toml");
   auto setup = scenario::read_lab_setup(r);
   stem::RunOptions opt;
   const auto rod = stem::run_lab(setup, opt);
