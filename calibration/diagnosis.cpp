@@ -308,6 +308,21 @@ FitResult fit(const Model& m, const Candidate& c, const std::vector<Observation>
       t[q] = a;
       starts.push_back(t);
     }
+  // A global search over what was simulated: from every simulated point of a material effect
+  // (its levels and earlier checks), where the surrogate is exact. A fracture's features jump
+  // between failure modes, and a local search from the box's few starts can settle in another
+  // mode's basin while a simulated point sits next to the truth.
+  for (const EffectInfo* e : c.effects) {
+    if (!many_starts || e->kind != EffectKind::material) continue;
+    for (const auto& lv : m.input().levels.at(e->name)) {
+      auto t = t0;
+      for (int q = 0; q < k; ++q) {
+        const Slot& s = c.slots[free[q]];
+        if (s.effect == e) t[q] = std::clamp(norm(q, to_coordinate(e->parameters[s.param].coordinate, lv.values[s.param])), 0.0, 1.0);
+      }
+      starts.push_back(t);
+    }
+  }
   FitResult best;
   best.x = fixed;
   best.J = misfit(m.predict(c, fixed), obs);

@@ -23,6 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A material effect's optimum this close to a simulated point (a fraction of the prior's span in
+// each fitted coordinate) is not simulated again: the check has converged.
+constexpr double kCheckTolerance = 0.01;
+
 std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   return h;
@@ -127,6 +131,7 @@ GapConfig read_gap_config(const std::string& file) {
   c.levels = r.integer("effects.levels", 1, 1, 2);
   c.default_cv = r.number("effects.default_cv", 0.1, {0, 1, true, false});
   c.checks = r.integer("effects.checks", 1, 0, 5);
+  c.grid = r.choice("effects.design", std::string("grid"), {"grid", "one_at_a_time"}) == "grid";
   for (const auto& t : stem::lab_tests()) {
     const std::string key = std::string("rig.speed.") + t.name;
     c.rig_speed[t.name] = r.quantity(key, sim::Dim::velocity, 15e-3 / 60, scenario::Range::positive());
@@ -152,6 +157,8 @@ std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::strin
     std::vector<double> bv;
     for (const auto& ep : e->parameters) bv.push_back(base_value(base, ep));
     base_values[e->name] = bv;
+    // Each parameter's values: the base's and its levels (the prior's far end, or both ends).
+    std::vector<std::vector<double>> axis(e->parameters.size());
     for (size_t p = 0; p < e->parameters.size(); ++p) {
       const auto& ep = e->parameters[p];
       const double ub = calibration::to_coordinate(ep.coordinate, bv[p]);
@@ -167,14 +174,40 @@ std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::strin
       } else {
         ends = {std::abs(ulo - ub) >= std::abs(uhi - ub) ? ep.prior_lo : ep.prior_hi};
       }
-      for (double v : ends) {
-        if (v == bv[p]) continue;
+      axis[p].push_back(bv[p]);
+      for (double v : ends)
+        if (v != bv[p]) axis[p].push_back(v);
+    }
+    // One parameter at a time about the base, then (`effects.design = "grid"`) every other combination of
+    // the levels: a two-parameter effect's interaction (the across-grain strength's effect on a
+    // peak depends on the across-grain stiffness) is then sampled, not extrapolated from two lines.
+    std::vector<std::vector<double>> points;
+    for (size_t p = 0; p < axis.size(); ++p)
+      for (size_t l = 1; l < axis[p].size(); ++l) {
         std::vector<double> values = bv;
-        values[p] = v;
-        toml::table t = base;
-        set_value(t, ep, v);
-        sims.push_back(make_simulation(c, cache, labels, t, level_id(*e, values), e->name, values));
+        values[p] = axis[p][l];
+        points.push_back(values);
       }
+    if (c.grid && axis.size() >= 2) {
+      std::vector<size_t> idx(axis.size(), 0);
+      for (;;) {
+        size_t moved = 0;
+        for (size_t p = 0; p < axis.size(); ++p) moved += idx[p] != 0;
+        if (moved >= 2) {
+          std::vector<double> values(axis.size());
+          for (size_t p = 0; p < axis.size(); ++p) values[p] = axis[p][idx[p]];
+          points.push_back(values);
+        }
+        size_t p = 0;
+        while (p < axis.size() && ++idx[p] == axis[p].size()) idx[p++] = 0;
+        if (p == axis.size()) break;
+      }
+    }
+    for (const auto& values : points) {
+      toml::table t = base;
+      for (size_t p = 0; p < values.size(); ++p)
+        if (values[p] != bv[p]) set_value(t, e->parameters[p], values[p]);
+      sims.push_back(make_simulation(c, cache, labels, t, level_id(*e, values), e->name, values));
     }
   }
   return sims;
@@ -255,15 +288,28 @@ std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, c
   calibration::Diagnosis d = calibration::diagnose(in);
   for (int round = 1; round <= c.checks; ++round) {
     std::vector<GapSimulation> checks;
-    for (size_t r = 0; r < std::min<size_t>(2, d.ranked.size()); ++r) {
-      const auto& f = d.ranked[r];
+    // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
+    // error can rank the true effect low (a softening fitted between brittle and its prior's
+    // end), and only its check can lift it.
+    for (const auto& f : d.ranked) {
       const calibration::EffectInfo& e = calibration::require_effect(f.name, c.file);
       if (e.kind != calibration::EffectKind::material || !(f.evidence > 0)) continue;
       std::vector<double> v;
       for (size_t k = 0; k < e.parameters.size(); ++k) v.push_back(f.parameters[k].value / e.parameters[k].to_unit);
-      bool known = v == in.base_values.at(e.name);
-      for (const auto& lv : in.levels[e.name]) known = known || lv.values == v;
-      if (known) continue;  // the optimum is a simulated point already
+      // the optimum is (within 1 % of the prior's span in every parameter) a simulated point already
+      auto near = [&](const std::vector<double>& w) {
+        for (size_t k = 0; k < w.size(); ++k) {
+          const auto& ep = e.parameters[k];
+          const double span = std::abs(calibration::to_coordinate(ep.coordinate, ep.prior_hi) -
+                                       calibration::to_coordinate(ep.coordinate, ep.prior_lo));
+          const double a = calibration::to_coordinate(ep.coordinate, w[k]), b = calibration::to_coordinate(ep.coordinate, v[k]);
+          if (!(a == b) && !(std::abs(a - b) <= kCheckTolerance * span)) return false;
+        }
+        return true;
+      };
+      bool known = near(in.base_values.at(e.name));
+      for (const auto& lv : in.levels[e.name]) known = known || near(lv.values);
+      if (known) continue;
       checks.push_back(effect_simulation(c, cache, labels, e, v, tag + "check " + std::to_string(round) + " " + level_id(e, v)));
     }
     if (checks.empty()) break;

@@ -23,6 +23,7 @@ struct GapConfig {
   calibration::CurveFeatureSettings features;
   std::vector<const calibration::EffectInfo*> effects;  // [effects] try (empty: only the gap map)
   int levels = 1;           // simulated levels per material parameter (1: the prior's far end; 2: both ends)
+  bool grid = true;         // effects.design: every combination of the levels (else one parameter at a time)
   double default_cv = 0.1;  // the scale of a measured feature without specimen scatter
   int checks = 1;           // rounds of the simulator's check of the material effects' optima
   std::map<std::string, double> rig_speed;  // m/s, by test name
@@ -43,7 +44,7 @@ struct GapSimulation {
 };
 
 // The base model's simulation and, for each material effect, its levels one at a time about the
-// base; `base_values` gets each material effect's base value per parameter.
+// base and (c.grid) their other combinations; `base_values` gets each material effect's base value per parameter.
 std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
                                             std::map<std::string, std::vector<double>>& base_values);
 // One more simulation: a material effect at `values` (the self-test's truth).
@@ -63,8 +64,9 @@ calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vecto
                                             const std::map<std::string, std::vector<double>>& base_values);
 
 // The diagnosis with the simulator's check (docs/gap.md, "The simulator's check"): after each
-// fit, the material effects among the two best are simulated at their fitted values and the
-// simulation joins their surrogates' points; then refitted, `c.checks` rounds at most. Returns
+// fit, every material effect that lowers the misfit is simulated at its fitted values (unless
+// within 1 % of a simulated point) and the simulation joins its surrogate's points; then
+// refitted, `c.checks` rounds at most. Returns
 // nullopt when a job list was written instead.
 std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
                                                            const std::string& cache, const std::vector<std::string>& labels,

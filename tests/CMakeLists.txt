@@ -70,22 +70,23 @@ add_test(NAME cli.gap_job_list_runs_and_collects
 set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
   PASS_REGULAR_EXPRESSION "1 of 1 validations to do, written to.*The largest gaps.*wrote")
 # The whole diagnosis (the effect library's level simulations, the fits, the simulator's check),
-# run twice: the second re-simulates nothing. Then the blind self-test on the same cache (three
-# cases: none and two effects), whose verdicts must all be right, and the files read back.
+# run twice: the second re-simulates nothing. Then the blind self-test on the same cache, its
+# ten cases (none and each of the nine effects): the right effect first in at least 9 of 10
+# (the issue's target; docs/gap.md), the no-effect case "none", and the files read back.
 set(GAP_DIAG ${PROJECT_BINARY_DIR}/test_out/gap_diagnosis)
 add_test(NAME cli.gap_reduced_diagnosis
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_reduced.toml ${GAP_DIAG}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_diagnosis PROPERTIES FIXTURES_SETUP gap_diagnosis
-  PASS_REGULAR_EXPRESSION "13/13\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
+  PASS_REGULAR_EXPRESSION "21/21\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
 add_test(NAME output.gap_diagnosis_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnosis.py ${GAP_DIAG})
 set_tests_properties(output.gap_diagnosis_reads_back PROPERTIES FIXTURES_REQUIRED gap_diagnosis)
 add_test(NAME cli.gap_selftest_reduced
-  COMMAND ${PROJECT_BINARY_DIR}/stemcut gap selftest scenarios/tests/gap_reduced.toml --cases 3 --seed 1
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut gap selftest scenarios/tests/gap_reduced.toml --cases 10 --seed 1
           --out ${GAP_DIAG}/selftest --cache ${GAP_DIAG}/cache
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_selftest_reduced PROPERTIES FIXTURES_REQUIRED gap_diagnosis
-  PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: 3 of 3")
+  PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: (9|10) of 10")
 add_test(NAME cli.gap_unknown_effect_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024

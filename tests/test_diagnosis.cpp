@@ -220,3 +220,38 @@ TEST_CASE("a material effect: the surrogate through simulated levels recovers th
   (void)an;
 }
 
+
+TEST_CASE("a material effect: the fit searches from every simulated point, not only from the box's starts", "[diagnosis]") {
+  // A stand-in for a fracture's failure modes: the peaks fall to 0.9 of the base's at a strength
+  // ratio of 0.06 (a local minimum the box's starts all reach) and to 0.8 at 0.027, past a rise
+  // to 1.3 at 0.033. The data are the 0.8 point: only a search that starts from the simulated
+  // points finds it (the surrogate is exact there).
+  const std::map<double, double> peak_factor = {{0.025, 1.3}, {0.027, 0.8}, {0.033, 1.3}, {0.04, 1.2},
+                                                {0.05, 1.0},  {0.06, 0.9},  {0.1, 1.3}};
+  auto at = [&](double ratio) {
+    std::map<std::string, Curve> m;
+    for (const auto& [t, c] : base_tests()) {
+      const double peak = *std::max_element(c.force.begin(), c.force.end());
+      const double k = c.force[10] / c.displacement[10];
+      m[t] = brittle(k, peak * peak_factor.at(ratio));
+    }
+    return m;
+  };
+  DiagnosisInput in = input_for(at(0.027), {"anisotropy"}, 5);
+  in.base = at(0.05);
+  in.base_values["anisotropy"] = {0.05, 0.05};
+  for (const auto& [r, f] : peak_factor)
+    if (r != 0.05) in.levels["anisotropy"].push_back({{r, 0.05}, at(r)});
+  in.levels["anisotropy"].push_back({{0.05, 0.008}, at(0.05)});
+  std::map<std::string, double> d;
+  for (const auto& [t, c] : in.base) d[t] = 6e-3;
+  std::map<std::string, SimulatedTest> sim;
+  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
+  in.observations = observations_from_gap_map(
+      gap_map(synthetic_measured(at(0.027), d, SyntheticSpec{10, 0.05, 0.03, 0.002}, 5), sim, in.features), in.default_cv);
+  const Diagnosis dg = diagnose(in);
+  REQUIRE(dg.answer == "anisotropy");
+  REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.027).epsilon(0.05));
+  // the misfit left is the specimens' noise, not the 0.9 basin's 12 % peaks
+  REQUIRE(dg.ranked.front().misfit_after < dg.threshold);
+}
