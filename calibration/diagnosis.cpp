@@ -430,24 +430,49 @@ EffectFit evaluate(const Model& m, const Candidate& c, double base_J, const Pred
     pe.value = shown(best.x[s]);
     pe.lo = pe.hi = NAN;
     if (intervals) {
-      // Profile over 25 points of the slot's range, the other slots refitted (shared, few) or
-      // held at the best (per-test slots touch their own test only, so that is exact).
-      double ulo = best.x[s], uhi = best.x[s];
-      const int G = 25;
+      // The profile: J with this slot at u, the other slots refitted (shared, few) or held at
+      // the best (per-test slots touch their own test only, so that is exact). Scanned over 25
+      // points of the slot's range, then each end found by bisection between the outermost
+      // point inside (J <= J_fit + dJ) and its neighbour outside: a sharp minimum (the synthetic
+      // data's 32 features) lies between two grid points, and a grid alone would give it an
+      // interval of zero width that misses the truth.
       std::vector<int> others;
       for (size_t q = 0; q < c.slots.size(); ++q)
         if (q != s && c.slots[q].test.empty() && c.slots.size() <= 3) others.push_back(static_cast<int>(q));
-      for (int g = 0; g <= G; ++g) {
-        const double u = sl.lo + (sl.hi - sl.lo) * g / G;
+      auto profile = [&](double u) {
         std::vector<double> x = best.x;
         x[s] = u;
         double J = misfit(m.predict(c, x), obs);
         if (!others.empty()) J = std::min(J, fit(m, c, obs, others, x, false).J);
-        if (J <= best.J + dJ) {
+        return J;
+      };
+      const double limit_J = best.J + dJ;
+      const int G = 25;
+      double ulo = best.x[s], uhi = best.x[s];
+      for (int g = 0; g <= G; ++g) {
+        const double u = sl.lo + (sl.hi - sl.lo) * g / G;
+        if (profile(u) <= limit_J) {
           ulo = std::min(ulo, u);
           uhi = std::max(uhi, u);
         }
       }
+      // the grid point next outside each end (none: the end is the box's bound)
+      const double step = (sl.hi - sl.lo) / G;
+      auto refine = [&](double inside, double direction) {
+        const double bound = direction < 0 ? sl.lo : sl.hi;
+        if (!(std::abs(bound - inside) > 0)) return inside;
+        double g = (inside - sl.lo) / step;
+        g = direction < 0 ? std::ceil(g - 1e-9) - 1 : std::floor(g + 1e-9) + 1;
+        double outside = std::clamp(sl.lo + g * step, sl.lo, sl.hi);
+        if (profile(outside) <= limit_J) return outside;  // only the box's bound can be inside here
+        for (int it = 0; it < 30 && std::abs(outside - inside) > 1e-6 * (sl.hi - sl.lo); ++it) {
+          const double mid = 0.5 * (inside + outside);
+          (profile(mid) <= limit_J ? inside : outside) = mid;
+        }
+        return inside;
+      };
+      ulo = refine(ulo, -1);
+      uhi = refine(uhi, +1);
       pe.lo = shown(ulo);
       pe.hi = shown(uhi);
       if (pe.lo > pe.hi) std::swap(pe.lo, pe.hi);  // an inverse coordinate runs the other way

@@ -102,9 +102,9 @@ int gap_selftest(const GapSelftestArgs& a) {
 
   fs::create_directories(out);
   std::ofstream csv(out + "/selftest.csv");
-  csv << "case,truth,truth_values,answer,right,magnitude_error_pct,heldout_fall_pct,evidence_truth,evidence_best\n";
+  csv << "case,truth,truth_values,answer,right,magnitude_error_pct,heldout_fall_pct,evidence_truth,evidence_best,intervals_holding_truth\n";
   std::map<std::string, std::map<std::string, int>> confusion;
-  int right = 0, magnitude_ok = 0, magnitude_n = 0, shrink_ok = 0, shrink_n = 0;
+  int right = 0, magnitude_ok = 0, magnitude_n = 0, shrink_ok = 0, shrink_n = 0, covered = 0, intervals = 0;
   calibration::SyntheticSpec spec{c.specimens, c.specimen_cv, c.displacement_cv, c.noise};
   for (int k = 0; k < a.cases; ++k) {
     const Case& cs = cases[k];
@@ -142,6 +142,7 @@ int gap_selftest(const GapSelftestArgs& a) {
     confusion[truth][d.answer]++;
     // The magnitude recovered and the held-out shrink, of the true effect's own fit.
     double mag = NAN, fall = NAN, ev_truth = NAN;
+    int covers = 0, fitted = 0;  // the true effect's parameters, and those whose interval holds the truth
     if (cs.truth)
       for (const auto& f : d.ranked)
         if (f.name == truth) {
@@ -155,6 +156,9 @@ int gap_selftest(const GapSelftestArgs& a) {
             // 2.7 % effect, not 102.7 %); a material parameter's, its value (a ratio, a shape).
             const double size = cs.truth->kind == calibration::EffectKind::transform ? t - ep.none * ep.to_unit : t;
             mag = std::max(mag, 100 * std::abs(p.value - t) / std::abs(size));
+            const double slack = 1e-9 * std::abs(t);
+            ++fitted;
+            covers += std::isfinite(p.lo) && p.lo - slack <= t && t <= p.hi + slack;
           }
           fall = f.heldout_before > 0 ? 100 * (f.heldout_before - f.heldout_after) / f.heldout_before : NAN;
           ev_truth = f.evidence;
@@ -162,6 +166,8 @@ int gap_selftest(const GapSelftestArgs& a) {
     if (std::isfinite(mag)) {
       ++magnitude_n;
       magnitude_ok += mag <= 25;
+      covered += covers;
+      intervals += fitted;
     }
     if (std::isfinite(fall)) {
       ++shrink_n;
@@ -169,7 +175,8 @@ int gap_selftest(const GapSelftestArgs& a) {
     }
     csv << k + 1 << "," << truth << ",\"" << (cs.truth ? values_text(*cs.truth, cs.values) : "") << "\"," << d.answer
         << "," << (ok ? 1 : 0) << "," << sim::fmt("%.1f", mag) << "," << sim::fmt("%.1f", fall) << "," << sim::fmt("%.2f", ev_truth)
-        << "," << sim::fmt("%.2f", d.ranked.empty() ? NAN : d.ranked.front().evidence) << "\n";
+        << "," << sim::fmt("%.2f", d.ranked.empty() ? NAN : d.ranked.front().evidence) << ","
+        << (std::isfinite(mag) ? std::to_string(covers) + " of " + std::to_string(fitted) : "") << "\n";
     std::printf("  case %d: truth %s%s -> answer %s (%s)%s\n", k + 1, truth.c_str(),
                 cs.truth ? (" (" + values_text(*cs.truth, cs.values) + ")").c_str() : "", d.answer.c_str(),
                 ok ? "right" : "WRONG",
@@ -183,7 +190,9 @@ int gap_selftest(const GapSelftestArgs& a) {
      << sim::fmt("%.1f", 100 * c.noise) << " % of the peak.\n\n";
   md << "- right effect first: " << right << " of " << a.cases << " (target: 9 of 10)\n";
   md << "- magnitude within 25 %: " << magnitude_ok << " of " << magnitude_n << "\n";
-  md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n\n";
+  md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n";
+  md << "- the fitted interval holds the truth: " << covered << " of " << intervals
+     << " parameters (a profile interval of Delta J = 1: about 68 % expected where the misfit is a chi-square)\n\n";
   md << "Confusion (rows: truth; columns: answer):\n\n| truth | answers |\n|---|---|\n";
   for (const auto& [t, row] : confusion) {
     md << "| " << t << " |";
