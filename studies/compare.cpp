@@ -16,6 +16,7 @@
 #include "studies/plot_script.hpp"
 #include "studies/result_files.hpp"
 #include "calibration/csv.hpp"
+#include "calibration/findings.hpp"
 #include "machine/cutting_run.hpp"
 
 namespace studies {
@@ -27,7 +28,9 @@ namespace {
 struct Case {
   std::string id, label, group;  // group: "edge", "radial_angle", "bevel_angle", or "case"
   double angle = 0;              // deg, for the sweeps
+  int seed = 1;                  // bond.scatter_seed: the repeat's draw of the strength scatter
   std::vector<std::string> sets; // key=value
+  std::string parameters_text;   // the parameter file laid over, as read (a changed file is run again)
   calibration::Job job;
   std::map<std::string, std::string> summary;
   // from curve.csv
@@ -39,7 +42,7 @@ struct Case {
 std::string stamp_of(const Case& c) {
   std::string s;
   for (const auto& kv : c.sets) s += kv + "\n";
-  return s;
+  return s + c.parameters_text;
 }
 
 bool case_done(const Case& c) {
@@ -82,20 +85,6 @@ double num(const Case& c, const std::string& k) {
   return it == c.summary.end() || it->second.empty() ? NAN : std::stod(it->second);
 }
 
-// The least-squares slope of y on x.
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t k = 0; k < x.size(); ++k) {
-    sx += x[k];
-    sy += y[k];
-    sxx += x[k] * x[k];
-    sxy += x[k] * y[k];
-  }
-  const double d = n * sxx - sx * sx;
-  return d != 0 ? (n * sxy - sx * sy) / d : NAN;
-}
-
 }  // namespace
 
 int compare(const BatchArgs& a) {
@@ -108,18 +97,51 @@ int compare(const BatchArgs& a) {
   const int threads = r.integer("compare.threads_per_run", 1, 1, 256);
   std::vector<std::string> common;
   if (r.has("compare.set")) common = r.string_list("compare.set");
+  // a parameter file laid over every case's scenario (as `stemcut run --parameters`)
+  std::string parameters, parameters_text;
+  if (r.has("compare.parameters")) {
+    parameters = (here / r.string("compare.parameters", std::nullopt)).lexically_normal().string();
+    if (!fs::is_regular_file(parameters)) r.fail("compare.parameters", parameters, "no such parameter file");
+    std::ifstream f(parameters);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    parameters_text = "--parameters " + parameters + "\n" + ss.str();
+  }
+  // Repeats differ only in their draw of the strength scatter (bond.scatter_seed 1, 2, ...), so
+  // they need scatter to differ at all.
+  const int repeats = r.integer("compare.repeats", 1, 1, 20);
+  if (repeats > 1) {
+    scenario::ScenarioReader b(base);
+    if (!parameters.empty()) b.overlay_parameters(parameters);
+    for (const auto& kv : common) b.set(kv);
+    bool scatter = false;
+    for (const char* t : {"xylem", "phloem", "pith"}) scatter = scatter || b.has(std::string("tissue.") + t + ".weibull_shape");
+    if (!scatter)
+      r.fail("compare.repeats", std::to_string(repeats),
+             "repeats differ only in bond.scatter_seed, and " + base +
+                 " (with compare.parameters and compare.set) has no strength scatter ([tissue.<name>] weibull_shape): they would be one run " +
+                 std::to_string(repeats) + " times");
+  }
   std::vector<Case> cases;
+  int labels = 0;
   auto add = [&](const std::string& group, const std::string& label, double angle, std::vector<std::string> sets) {
-    Case c;
-    char id[24];
-    std::snprintf(id, sizeof id, "%02zu_", cases.size() + 1);
-    c.id = id + label;
-    c.label = label;
-    c.group = group;
-    c.angle = angle;
-    c.sets = common;
-    c.sets.insert(c.sets.end(), sets.begin(), sets.end());
-    cases.push_back(c);
+    ++labels;
+    for (int k = 1; k <= repeats; ++k) {
+      Case c;
+      char id[24];
+      std::snprintf(id, sizeof id, "%02d_", labels);
+      c.id = id + label + (k > 1 ? "_seed" + std::to_string(k) : "");
+      c.label = label;
+      c.group = group;
+      c.angle = angle;
+      c.seed = k;
+      c.parameters_text = parameters_text;
+      c.sets = common;
+      c.sets.insert(c.sets.end(), sets.begin(), sets.end());
+      // seed 1 is the scenarios' default: the first repeat is the run without repeats
+      if (k > 1) c.sets.push_back("bond.scatter_seed=" + std::to_string(k));
+      cases.push_back(c);
+    }
   };
   // the edge comparison: the flat face, then the bevel, toward the stubble
   add("edge", "flat_to_stubble", 0, {"cutter.face_to_stubble=\"flat\""});
@@ -147,6 +169,10 @@ int compare(const BatchArgs& a) {
     c.job.dir = dir + "/" + c.id;
     fs::create_directories(c.job.dir);
     c.job.argv = {self_exe(), "run", base, "--out", c.job.dir, "--threads", std::to_string(threads)};
+    if (!parameters.empty()) {
+      c.job.argv.push_back("--parameters");
+      c.job.argv.push_back(parameters);
+    }
     for (const auto& kv : c.sets) {
       c.job.argv.push_back("--set");
       c.job.argv.push_back(kv);
@@ -204,56 +230,84 @@ int compare(const BatchArgs& a) {
   std::ofstream csv(dir + "/compare.csv");
   csv << "case,group,angle_deg,status";
   for (const auto& [k, name] : cols) csv << "," << k;
-  csv << "\n";
-  std::ostringstream md;
-  md << "# stemcut compare\n\nFile: " << a.file << "; base scenario: " << base << "; " << cases.size() << " runs ("
-     << failed << " failed).\nForces: the sensor's (the rig's record) and the stem's on the clamp (DEM); energy: the clamp "
-     << "force's work over the travel; sharp drops: the clamp force falling by more than half its peak within 0.1 ms; "
-     << "faces: docs/section_quality.md.\n\n| quantity |";
-  for (const auto& c : cases) md << " " << c.label << " |";
-  md << "\n|---|";
-  for (size_t k = 0; k < cases.size(); ++k) md << "---|";
-  md << "\n";
+  csv << ",seed\n";
   for (const auto& c : cases) {
     const bool ok = complete(c);
     csv << c.id << "," << c.group << "," << c.angle << "," << (ok ? "complete" : "failed: " + c.job.dir + "/job.log");
     for (const auto& [k, name] : cols) csv << "," << (ok ? sim::fmt("%.6g", value(c, k)) : "");
-    csv << "\n";
+    csv << "," << c.seed << "\n";
   }
+  csv.close();
+  // The table: one column per case, its repeats as mean +- sd (n).
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const Case*>> by_label;
+  for (const auto& c : cases) {
+    if (!by_label.count(c.label)) order.push_back(c.label);
+    by_label[c.label].push_back(&c);
+  }
+  std::ostringstream md;
+  md << "# stemcut compare\n\nFile: " << a.file << "; base scenario: " << base << "; " << cases.size() << " runs ("
+     << failed << " failed)" << (repeats > 1 ? ", " + std::to_string(repeats) + " repeats of each case (bond.scatter_seed 1 to " +
+                                                   std::to_string(repeats) + "), shown as mean +- sd (n complete)"
+                                             : std::string())
+     << ".\nForces: the sensor's (the rig's record) and the stem's on the clamp (DEM); energy: the clamp "
+     << "force's work over the travel; sharp drops: the clamp force falling by more than half its peak within 0.1 ms; "
+     << "faces: docs/section_quality.md.\n\n| quantity |";
+  for (const auto& l : order) md << " " << l << " |";
+  md << "\n|---|";
+  for (size_t k = 0; k < order.size(); ++k) md << "---|";
+  md << "\n";
   for (const auto& [k, name] : cols) {
     md << "| " << name << " |";
-    for (const auto& c : cases) {
-      const bool ok = complete(c);
-      md << " " << (ok ? sim::fmt("%.3g", value(c, k)) : "failed") << " |";
+    for (const auto& l : order) {
+      std::vector<double> v;
+      for (const Case* c : by_label[l])
+        if (complete(*c)) v.push_back(value(*c, k));
+      if (v.empty()) {
+        md << " failed |";
+        continue;
+      }
+      double m = 0, sd = 0;
+      for (double x : v) m += x / static_cast<double>(v.size());
+      for (double x : v) sd += (x - m) * (x - m);
+      sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0;
+      md << " " << sim::fmt("%.3g", m);
+      if (repeats > 1) md << " +- " << sim::fmt("%.2g", sd) << " (" << v.size() << ")";
+      md << " |";
     }
     md << "\n";
   }
-  csv.close();
 
-  // the study's findings, tested
+  // the study's findings, tested: each on every complete repeat of its cases
   md << "\n## Do the study's findings hold here?\n\n";
-  const Case *flat = nullptr, *bevel = nullptr;
-  for (const auto& c : cases) {
-    if (c.label == "flat_to_stubble" && complete(c)) flat = &c;
-    if (c.label == "bevel_to_stubble" && complete(c)) bevel = &c;
-  }
   // A face counts as cut at the blade when most of it lies within a sphere diameter of the
   // blade's face (torn < 50 %); otherwise the stem broke somewhere else (e.g. at the jaws), and
   // comparing those faces would not test the edge.
   auto at_blade = [&](const Case& c) { return value(c, "stubble_torn_fraction") < 50; };
   auto where = [&](const Case& c) {
-    return c.label + " (stubble face " + sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
+    return c.id + " (stubble face " + sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
            sim::fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)";
   };
-  if (flat && bevel) {
-    const double rf = value(*flat, "stubble_rq"), rb = value(*bevel, "stubble_rq");
-    if (at_blade(*flat) && at_blade(*bevel))
-      md << "- The flat side leaves a smoother stubble than the bevel: **" << (rf < rb ? "yes" : "no") << "**. Stubble Rq "
-         << sim::fmt("%.3f", rf) << " mm with the flat face toward the stubble, " << sim::fmt("%.3f", rb) << " mm with the bevel.\n";
-    else
-      md << "- The flat side leaves a smoother stubble than the bevel: **not testable here**. The stem did not break at "
-         << "the blade in " << (at_blade(*flat) ? "" : where(*flat) + (at_blade(*bevel) ? "" : " and ")) << (at_blade(*bevel) ? "" : where(*bevel))
-         << ". Stubble Rq " << sim::fmt("%.3f", rf) << " mm (flat) and " << sim::fmt("%.3f", rb) << " mm (bevel).\n";
+  auto verdict = [](const calibration::FindingTest& t) { return std::string(calibration::verdict_name(t.verdict)); };
+  std::vector<double> rq_flat, rq_bevel;
+  std::string off_blade;
+  for (const auto& c : cases) {
+    if (!complete(c) || c.group != "edge") continue;
+    (c.label == "flat_to_stubble" ? rq_flat : rq_bevel).push_back(value(c, "stubble_rq"));
+    if (!at_blade(c)) off_blade += (off_blade.empty() ? "" : "; ") + where(c);
+  }
+  auto listed = [](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : ", ") + sim::fmt("%.3f", x);
+    return s;
+  };
+  if (!rq_flat.empty() && !rq_bevel.empty()) {
+    const auto t = calibration::claim_less(rq_flat, rq_bevel);
+    md << "- The flat side leaves a smoother stubble than the bevel: **"
+       << (off_blade.empty() ? verdict(t) : std::string("not testable here")) << "**. ";
+    if (!off_blade.empty()) md << "The stem did not break at the blade in " << off_blade << ". ";
+    md << "Stubble Rq " << listed(rq_flat) << " mm with the flat face toward the stubble, " << listed(rq_bevel)
+       << " mm with the bevel; " << t.why << ".\n";
   }
   std::vector<double> ang, dmg;
   std::string elsewhere;
@@ -261,32 +315,27 @@ int compare(const BatchArgs& a) {
     if (c.group == "radial_angle" && complete(c)) {
       ang.push_back(c.angle);
       dmg.push_back(value(c, "stubble_damage_mean"));
-      if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + sim::fmt("%g", c.angle) + " deg";
+      if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + c.id;
     }
   if (ang.size() >= 2) {
-    const double s = slope(ang, dmg);
+    const auto t = calibration::claim_rising(ang, dmg);
     const std::string range = sim::fmt("%g", *std::min_element(ang.begin(), ang.end())) + " to " +
                               sim::fmt("%g", *std::max_element(ang.begin(), ang.end())) + " deg";
-    if (elsewhere.empty())
-      md << "- A smaller radial angle gives less damage: **" << (s > 0 ? "yes" : "no") << "**. Across " << ang.size()
-         << " angles (" << range << ") the stubble's mean damage depth changes by " << sim::fmt("%+.4f", s)
-         << " mm per degree (least squares).\n";
-    else
-      md << "- A smaller radial angle gives less damage: **not testable here**. At " << elsewhere << " the stem broke away "
-         << "from the blade (stubble torn 100 %), and those breaks set the damage depth. Across the " << ang.size()
-         << " angles (" << range << ") the stubble's mean damage depth changes by " << sim::fmt("%+.4f", s)
-         << " mm per degree (least squares), for what that is worth.\n";
+    md << "- A smaller radial angle gives less damage: **" << (elsewhere.empty() ? verdict(t) : std::string("not testable here"))
+       << "**. ";
+    if (!elsewhere.empty())
+      md << "In " << elsewhere << " the stem broke away from the blade (stubble torn 50 % or more), and those breaks set the "
+         << "damage depth. ";
+    md << "The stubble's mean damage depth against the angle over " << ang.size() << " runs (" << range << "): " << t.why
+       << (elsewhere.empty() ? "" : ", for what that is worth") << ".\n";
   }
-  int with_two = 0, ok_runs = 0;
+  std::vector<int> drops;
   for (const auto& c : cases)
-    if (complete(c)) {
-      ++ok_runs;
-      with_two += c.sharp_drops >= 2;
-    }
-  md << "- Two sharp drops in the cutting force (hard xylem, then soft phloem): **" << (with_two > 0 ? "in some runs" : "no")
-     << "**. " << with_two << " of " << ok_runs << " runs show two or more. The default stem's phloem has the xylem's values (no phloem data "
-     << "is published; [tissue.phloem] sets its own, docs/stem.md), so a second drop would have to come from "
-     << "something else.\n";
+    if (complete(c)) drops.push_back(c.sharp_drops);
+  const auto td = calibration::claim_every(drops, 2);
+  md << "- Two sharp drops in the cutting force (hard xylem, then soft phloem): **" << verdict(td) << "**. " << td.why
+     << ". The default stem's phloem has the xylem's bond values (no phloem data is published; [tissue.phloem] sets its "
+     << "own, docs/stem.md), so a second drop would have to come from something else.\n";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   md << "\nWall time of this invocation: " << sim::fmt("%.1f", wall) << " s (runs already complete are not redone).\n";
   std::ofstream(dir + "/compare.md") << md.str();

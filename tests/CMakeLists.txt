@@ -3,7 +3,7 @@ add_executable(stemcut_tests
   test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
   test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
-  test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_mass_scaling.cpp
+  test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_findings.cpp test_mass_scaling.cpp
   test_spin_rebuild.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_studies stemcut_scenario stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
@@ -205,6 +205,14 @@ add_test(NAME regression.reduced_results_match_stored
 set_tests_properties(regression.reduced_results_match_stored PROPERTIES FIXTURES_REQUIRED "validate_run;cutting_run")
 add_test(NAME cli.compare_reduced_table_findings_resume_and_job_list
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.compare_repeats_with_scatter_give_spreads_and_verdicts
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_repeats.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/compare_repeats
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.compare_repeats_without_scatter_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "compare_repeats_without_scatter.toml: key 'compare.repeats' = 3: repeats differ only in bond.scatter_seed, and .*cutting.toml .*has no strength scatter"
+          ${PROJECT_BINARY_DIR}/stemcut compare ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_repeats_without_scatter.toml
+          --out ${PROJECT_BINARY_DIR}/test_out/compare_bad_repeats
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME output.paraview_renders_the_reduced_cut
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh ${PROJECT_BINARY_DIR}/test_out/cutting
