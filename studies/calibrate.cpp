@@ -165,7 +165,8 @@ int calibrate(const BatchArgs& a) {
   for (const auto& f : S.factors) check_factor_symbol(S.factors_file, f.symbol);
   S.surface_factors = r.integer("calibrate.surface_factors", 3, 3, 3);
   S.centre_points = r.integer("calibrate.centre_points", 3, 1, 20);
-  S.jobs = a.jobs > 0 ? a.jobs : r.integer("calibrate.jobs", 2, 1, 256);
+  const int file_jobs = r.integer("calibrate.jobs", 2, 1, 256);  // read even when --jobs overrides it (else "unknown key")
+  S.jobs = a.jobs > 0 ? a.jobs : file_jobs;
   S.threads_per_run = r.integer("calibrate.threads_per_run", 1, 1, 256);
   const BendingTarget target = read_bending_target(r);
   S.target_peak = target.peak;

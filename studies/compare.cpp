@@ -93,7 +93,8 @@ int compare(const BatchArgs& a) {
   const fs::path here = fs::path(a.file).parent_path();
   const std::string base = (here / r.string("compare.scenario", std::nullopt)).lexically_normal().string();
   if (!fs::is_regular_file(base)) r.fail("compare.scenario", base, "no such scenario file");
-  const int jobs = a.jobs > 0 ? a.jobs : r.integer("compare.jobs", 2, 1, 256);
+  const int file_jobs = r.integer("compare.jobs", 2, 1, 256);  // read even when --jobs overrides it (else "unknown key")
+  const int jobs = a.jobs > 0 ? a.jobs : file_jobs;
   const int threads = r.integer("compare.threads_per_run", 1, 1, 256);
   std::vector<std::string> common;
   if (r.has("compare.set")) common = r.string_list("compare.set");

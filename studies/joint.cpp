@@ -146,7 +146,8 @@ int joint_calibration(const BatchArgs& a) {
   S.reference = rel(r.string("joint.reference", std::string("reference/table7_physical_tests.csv")));
   S.study_targets = rel(r.string("joint.study_targets", std::string("reference/targets.csv")));
   if (r.has("joint.bending_route")) S.bending_route = rel(r.string("joint.bending_route", std::nullopt));
-  S.jobs = a.jobs > 0 ? a.jobs : r.integer("joint.jobs", 2, 1, 256);
+  const int file_jobs = r.integer("joint.jobs", 2, 1, 256);  // read even when --jobs overrides it (else "unknown key")
+  S.jobs = a.jobs > 0 ? a.jobs : file_jobs;
   S.threads_per_run = r.integer("joint.threads_per_run", 1, 1, 256);
   std::vector<Response> resp;
   for (const auto& [test, label] : lab_test_labels())

@@ -55,7 +55,8 @@ int sweep(const BatchArgs& a) {
   const std::string scenario = rel(r.string("sweep.scenario", std::nullopt));
   const std::string factors_file = rel(r.string("sweep.factors", std::nullopt));
   const int levels = r.integer("sweep.levels", 5, 2, 21);
-  const int jobs = a.jobs > 0 ? a.jobs : r.integer("sweep.jobs", 2, 1, 256);
+  const int file_jobs = r.integer("sweep.jobs", 2, 1, 256);  // read even when --jobs overrides it (else "unknown key")
+  const int jobs = a.jobs > 0 ? a.jobs : file_jobs;
   const int threads = r.integer("sweep.threads_per_run", 1, 1, 256);
   const BendingTarget target = read_bending_target(r);
   r.check_all_used();

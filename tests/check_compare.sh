@@ -13,7 +13,8 @@ for p in force_overlay_edge.png force_overlay_radial.png metrics_vs_angle.png; d
 "$exe" compare scenarios/tests/reduced/compare.toml --out "$out" > "$out.log2" 2>&1
 test "$(grep -c 'already done (resumed)' "$out.log2")" -eq 4 || { cat "$out.log2"; exit 1; }
 mkdir -p "$out.jobs"
-"$exe" compare scenarios/tests/reduced/compare.toml --out "$out.jobs" --job-list "$out.jobs/jobs.txt" > "$out.log3" 2>&1
+# --jobs on the command line overrides the file's compare.jobs (which must still be read, not refused as unknown)
+"$exe" compare scenarios/tests/reduced/compare.toml --out "$out.jobs" --jobs 1 --job-list "$out.jobs/jobs.txt" > "$out.log3" 2>&1 || { cat "$out.log3"; exit 1; }
 test "$(wc -l < "$out.jobs/jobs.txt")" -eq 4 || { cat "$out.log3"; cat "$out.jobs/jobs.txt"; exit 1; }
 grep -q "cutting.radial_angle" "$out.jobs/jobs.txt"
 test ! -e "$out.jobs/01_flat_to_stubble/summary.csv"
