@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Set up, build, and run the main job: the flat-versus-bevel cutting comparison on the default
-# stem (scenarios/compare_edges.toml: the flat face and the bevel toward the stubble, the radial
+# Set up, build, and run the main job: the flat-versus-bevel cutting comparison on the joint
+# wood stem (scenarios/compare_edges.toml: the flat face and the bevel toward the stubble, the radial
 # angle at 0, 10, 20, 30 and 40 degrees, the bevel angle at 20, 25 and 30 degrees; each run
 # stops 0.5 mm after the cut), then the break maps of the flat and the bevel run. Outputs go to
 # out/compare/: compare.md and compare.csv (the table and the study's findings tested), the
