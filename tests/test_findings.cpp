@@ -30,7 +30,7 @@ TEST_CASE("Welch's test against a worked value: t and the one-sided p", "[findin
   REQUIRE(r.verdict == Verdict::inconclusive);
 }
 
-TEST_CASE("one run a side is inconclusive; runs that do not depend on the seed are decided by their means", "[findings]") {
+TEST_CASE("one run a side is inconclusive, and runs that do not depend on the seed are decided by their means", "[findings]") {
   REQUIRE(claim_less({0.1}, {0.3}).verdict == Verdict::inconclusive);
   const FindingTest exact = claim_less({0.1, 0.1, 0.1}, {0.3, 0.3, 0.3});
   REQUIRE(exact.verdict == Verdict::confirmed);
