@@ -111,10 +111,12 @@ int compare(const BatchArgs& a) {
   // Repeats differ only in their draw of the strength scatter (bond.scatter_seed 1, 2, ...), so
   // they need scatter to differ at all.
   const int repeats = r.integer("compare.repeats", 1, 1, 20);
+  long base_seed = 1;  // the scenario's own bond.scatter_seed (1 when it sets none): repeat k takes base_seed + k - 1
   if (repeats > 1) {
     scenario::ScenarioReader b(base);
     if (!parameters.empty()) b.overlay_parameters(parameters);
     for (const auto& kv : common) b.set(kv);
+    if (b.has("bond.scatter_seed")) base_seed = b.integer("bond.scatter_seed", 1, 0, 2147483647);
     bool scatter = false;
     for (const char* t : {"xylem", "phloem", "pith"}) scatter = scatter || b.has(std::string("tissue.") + t + ".weibull_shape");
     if (!scatter)
@@ -135,12 +137,12 @@ int compare(const BatchArgs& a) {
       c.label = label;
       c.group = group;
       c.angle = angle;
-      c.seed = k;
+      c.seed = static_cast<int>(base_seed + k - 1);
       c.parameters_text = parameters_text;
       c.sets = common;
       c.sets.insert(c.sets.end(), sets.begin(), sets.end());
-      // seed 1 is the scenarios' default: the first repeat is the run without repeats
-      if (k > 1) c.sets.push_back("bond.scatter_seed=" + std::to_string(k));
+      // the first repeat is the run without repeats (the scenario's own seed)
+      if (k > 1) c.sets.push_back("bond.scatter_seed=" + std::to_string(c.seed));
       cases.push_back(c);
     }
   };
@@ -248,8 +250,9 @@ int compare(const BatchArgs& a) {
   }
   std::ostringstream md;
   md << "# stemcut compare\n\nFile: " << a.file << "; base scenario: " << base << "; " << cases.size() << " runs ("
-     << failed << " failed)" << (repeats > 1 ? ", " + std::to_string(repeats) + " repeats of each case (bond.scatter_seed 1 to " +
-                                                   std::to_string(repeats) + "), shown as mean +- sd (n complete)"
+     << failed << " failed)" << (repeats > 1 ? ", " + std::to_string(repeats) + " repeats of each case (bond.scatter_seed " +
+                                                   std::to_string(base_seed) + " to " + std::to_string(base_seed + repeats - 1) +
+                                                   "), shown as mean +- sd (n complete)"
                                              : std::string())
      << ".\nForces: the sensor's (the rig's record) and the stem's on the clamp (DEM); energy: the clamp "
      << "force's work over the travel; sharp drops: the clamp force falling by more than half its peak within 0.1 ms; "
