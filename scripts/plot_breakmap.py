@@ -2,7 +2,8 @@
 """Bond-break maps and face height maps of a cutting run (docs/section_quality.md).
 Usage: plot_breakmap.py RUN.h5 [OUT_DIR]   (OUT_DIR: default, the file's folder)
 Writes breakmap_stubble.png and breakmap_free.png (broken bonds of each face projected on the
-cut plane, coloured by break time), breakmap_axial.png (all breaks along the stem's axis), and
+cut plane, coloured by break time), breakmap_axial.png (all breaks along the stem's axis, marked
+fibre break / oblique / split by the bond's angle to the grain), and
 heightmap_stubble.png, heightmap_free.png (each face's height from the cut plane).
 Positions are the reference (initial) ones, as for the section metrics."""
 import os, sys
@@ -58,14 +59,26 @@ for side, name in names.items():
     written.append(p)
 fig, ax = plt.subplots(figsize=(9, 4))
 ax.axvspan((cut - half) * 1e3, (cut + half) * 1e3, color="0.85", label="the blade")
+# The bond's family by its angle to the grain (stem/grain.cpp, grain_family): a bond along the
+# grain that breaks is a fibre broken; one across it joins two fibres side by side, so its break
+# is a split along the grain.
+families = [("fibre break (along the grain, < 15 deg)", "o", lambda d: d < 15),
+            ("oblique (15 to 75 deg)", "^", lambda d: (d >= 15) & (d <= 75)),
+            ("split (across the grain, > 75 deg)", "s", lambda d: d > 75)]
 if len(b):
-    sc = ax.scatter(mid[:, 0] * 1e3, mid[:, 1] * 1e3, c=t_ms, cmap="viridis", s=30, edgecolors="k", linewidths=0.3)
+    deg = np.degrees(b["grain_angle"]) if "grain_angle" in b.dtype.names else None
+    sc = None
+    for lab, mk, pick in families if deg is not None else [("broken bond", "o", None)]:
+        k = pick(deg) if pick is not None else np.ones(len(b), bool)
+        if k.any():
+            sc = ax.scatter(mid[k, 0] * 1e3, mid[k, 1] * 1e3, c=t_ms[k], vmin=vmin, vmax=vmax, cmap="viridis", marker=mk,
+                            s=30, edgecolors="k", linewidths=0.3, label=f"{lab}: {k.sum()}")
     fig.colorbar(sc, ax=ax, label="break time (ms)")
 ax.set_xlabel("x, along the stem (mm): stubble to the left")
 ax.set_ylabel("y (mm)")
 ax.set_xlim(x0[:, 0].min() * 1e3, x0[:, 0].max() * 1e3)
 ax.set_title(f"{len(b)} broken bonds along the stem's axis")
-ax.legend(loc="upper right")
+ax.legend(loc="upper right", fontsize=8)
 p = os.path.join(out, "breakmap_axial.png")
 fig.tight_layout()
 fig.savefig(p, dpi=110)
