@@ -17,6 +17,7 @@
 #include "studies/result_files.hpp"
 #include "calibration/csv.hpp"
 #include "calibration/findings.hpp"
+#include "scenario/physical_tests.hpp"
 #include "machine/cutting_run.hpp"
 
 namespace studies {
@@ -271,12 +272,9 @@ int compare(const BatchArgs& a) {
         md << " failed |";
         continue;
       }
-      double m = 0, sd = 0;
-      for (double x : v) m += x / static_cast<double>(v.size());
-      for (double x : v) sd += (x - m) * (x - m);
-      sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0;
-      md << " " << sim::fmt("%.3g", m);
-      if (repeats > 1) md << " +- " << sim::fmt("%.2g", sd) << " (" << v.size() << ")";
+      const scenario::Stats st = scenario::stats(v);
+      md << " " << sim::fmt("%.3g", st.mean);
+      if (repeats > 1) md << " +- " << sim::fmt("%.2g", st.sd) << " (" << st.n << ")";
       md << " |";
     }
     md << "\n";

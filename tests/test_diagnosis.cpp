@@ -37,19 +37,36 @@ std::map<std::string, Curve> base_tests() {
           {"shear_fracture", brittle(2e6, 320)}};
 }
 
-DiagnosisInput input_for(const std::map<std::string, Curve>& truth, const std::vector<std::string>& effects, std::uint64_t seed) {
-  DiagnosisInput in;
-  in.base = base_tests();
-  for (const auto& [t, c] : in.base) in.context[t] = ctx;
-  in.context["axial_tension"].rig_speed = 2e-3 / 60;
-  for (const auto& e : effects) in.effects.push_back(&require_effect(e, "test"));
+// The observations of ten synthetic specimens of `truth`, against the simulated `in.base`.
+void observe(DiagnosisInput& in, const std::map<std::string, Curve>& truth, std::uint64_t seed) {
   std::map<std::string, double> d;
   for (const auto& [t, c] : truth) d[t] = 6e-3;
   const MeasuredData m = synthetic_measured(truth, d, SyntheticSpec{10, 0.05, 0.03, 0.002}, seed);
   std::map<std::string, SimulatedTest> sim;
   for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
   in.observations = observations_from_gap_map(gap_map(m, sim, in.features), in.default_cv);
+}
+
+DiagnosisInput input_for(const std::map<std::string, Curve>& truth, const std::vector<std::string>& effects, std::uint64_t seed) {
+  DiagnosisInput in;
+  in.base = base_tests();
+  for (const auto& [t, c] : in.base) in.context[t] = ctx;
+  in.context["axial_tension"].rig_speed = 2e-3 / 60;
+  for (const auto& e : effects) in.effects.push_back(&require_effect(e, "test"));
+  observe(in, truth, seed);
   return in;
+}
+
+// A material effect's stand-in for simulations: the base tests with every peak x `factor`, the
+// stiffness kept.
+std::map<std::string, Curve> peaks_scaled(double factor) {
+  std::map<std::string, Curve> m;
+  for (const auto& [t, c] : base_tests()) {
+    const double peak = *std::max_element(c.force.begin(), c.force.end());
+    const double k = c.force[10] / c.displacement[10];
+    m[t] = brittle(k, peak * factor);
+  }
+  return m;
 }
 
 }  // namespace
@@ -193,31 +210,15 @@ TEST_CASE("the diagnosis answers none when the data are the base model with nois
 TEST_CASE("a material effect: the surrogate through simulated levels recovers the truth between them", "[diagnosis]") {
   // A stand-in for simulations: the peak of every test ~ strength_ratio^0.5 (exactly a plane in
   // ln(feature) over ln(ratio), which the surrogate reproduces), the stiffness untouched.
-  const auto& an = require_effect("anisotropy", "test");
-  auto at = [&](double ratio) {
-    std::map<std::string, Curve> m;
-    for (const auto& [t, c] : base_tests()) {
-      const double peak = *std::max_element(c.force.begin(), c.force.end());
-      const double k = c.force[10] / c.displacement[10];
-      m[t] = brittle(k, peak * std::sqrt(ratio / 0.05));
-    }
-    return m;
-  };
+  auto at = [](double ratio) { return peaks_scaled(std::sqrt(ratio / 0.05)); };
   DiagnosisInput in = input_for(at(0.035), {"anisotropy", "diameter", "rate"}, 3);
   in.base = at(0.05);
   in.base_values["anisotropy"] = {0.05, 0.05};
   in.levels["anisotropy"] = {{{0.025, 0.05}, at(0.025)}, {{0.05, 0.008}, at(0.05)}};
-  // the observations must be against this base: rebuild them
-  std::map<std::string, double> d;
-  for (const auto& [t, c] : in.base) d[t] = 6e-3;
-  std::map<std::string, SimulatedTest> sim;
-  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
-  in.observations = observations_from_gap_map(
-      gap_map(synthetic_measured(at(0.035), d, SyntheticSpec{10, 0.05, 0.03, 0.002}, 3), sim, in.features), in.default_cv);
+  observe(in, at(0.035), 3);  // against this base
   const Diagnosis dg = diagnose(in);
   REQUIRE(dg.answer == "anisotropy");
   REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.035).epsilon(0.1));
-  (void)an;
 }
 
 
@@ -228,27 +229,14 @@ TEST_CASE("a material effect: the fit searches from every simulated point, not o
   // points finds it (the surrogate is exact there).
   const std::map<double, double> peak_factor = {{0.025, 1.3}, {0.027, 0.8}, {0.033, 1.3}, {0.04, 1.2},
                                                 {0.05, 1.0},  {0.06, 0.9},  {0.1, 1.3}};
-  auto at = [&](double ratio) {
-    std::map<std::string, Curve> m;
-    for (const auto& [t, c] : base_tests()) {
-      const double peak = *std::max_element(c.force.begin(), c.force.end());
-      const double k = c.force[10] / c.displacement[10];
-      m[t] = brittle(k, peak * peak_factor.at(ratio));
-    }
-    return m;
-  };
+  auto at = [&](double ratio) { return peaks_scaled(peak_factor.at(ratio)); };
   DiagnosisInput in = input_for(at(0.027), {"anisotropy"}, 5);
   in.base = at(0.05);
   in.base_values["anisotropy"] = {0.05, 0.05};
   for (const auto& [r, f] : peak_factor)
     if (r != 0.05) in.levels["anisotropy"].push_back({{r, 0.05}, at(r)});
   in.levels["anisotropy"].push_back({{0.05, 0.008}, at(0.05)});
-  std::map<std::string, double> d;
-  for (const auto& [t, c] : in.base) d[t] = 6e-3;
-  std::map<std::string, SimulatedTest> sim;
-  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
-  in.observations = observations_from_gap_map(
-      gap_map(synthetic_measured(at(0.027), d, SyntheticSpec{10, 0.05, 0.03, 0.002}, 5), sim, in.features), in.default_cv);
+  observe(in, at(0.027), 5);  // against this base
   const Diagnosis dg = diagnose(in);
   REQUIRE(dg.answer == "anisotropy");
   REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.027).epsilon(0.05));
