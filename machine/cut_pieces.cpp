@@ -23,7 +23,7 @@ bool SeparationWatch::separated() const {
 
 CutFaces measure_faces(const sim::Simulation& s, const std::vector<sim::Vec3>& x0, int clamped_particle,
                        const std::vector<int>& broken, double cut_x, const sim::Vec3& normal_to_free_end,
-                       double half_thickness) {
+                       double half_thickness, double cell) {
   const std::vector<int> comp = sim::bond_components(s);
   const int stubble = comp[clamped_particle];
   std::map<int, int> beyond;
@@ -41,6 +41,7 @@ CutFaces measure_faces(const sim::Simulation& s, const std::vector<sim::Vec3>& x
   in.plane_point = sim::Vec3(cut_x, 0, 0);
   in.plane_normal = normal_to_free_end;
   in.blade_half_thickness = half_thickness;
+  in.cell = cell;
   for (int p = 0; p < s.model.size(); ++p) in.side.push_back(comp[p] == stubble ? -1 : comp[p] == free_end ? 1 : 0);
   for (int k : broken) {
     const int i = s.bond_model.i[k], j = s.bond_model.j[k];

@@ -26,9 +26,10 @@ struct CutFaces {
 
 // The stubble's piece is the one bonded to `clamped_particle`; the free end's, the piece holding
 // most of the spheres that started beyond the blade (x0 > cut_x + half_thickness). Both are
-// measured in the reference configuration `x0`, with the bonds in `broken` (indices, in order).
+// measured in the reference configuration `x0`, with the bonds in `broken` (indices, in order),
+// in columns of side `cell` (m; 0: the mean sphere diameter, stem::SectionInput::cell).
 CutFaces measure_faces(const sim::Simulation& s, const std::vector<sim::Vec3>& x0, int clamped_particle,
                        const std::vector<int>& broken, double cut_x, const sim::Vec3& normal_to_free_end,
-                       double half_thickness);
+                       double half_thickness, double cell = 0);
 
 }  // namespace machine

@@ -7,6 +7,7 @@
 #include "machine/bench_mass.hpp"
 #include "machine/coupling.hpp"
 #include "machine/cut_pieces.hpp"
+#include "sim/format.hpp"
 #include "sim/mass_properties.hpp"
 #include "sim/revolution.hpp"
 #include "stem/packing.hpp"
@@ -49,7 +50,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
-  stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
+  const stem::SpecimenInfo specimen = stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
   // the clamp: every sphere of the stubble end, riding with the carriage
   sim::Clamp clamp;
   clamp.name = "fixture";
@@ -80,6 +81,23 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     R = std::max(R, std::hypot(v.x(), v.y()));
     half_thickness = std::max(half_thickness, std::abs(v.z()));
   }
+  // the refined band must hold the blade's path through the stem (its faces, tilt included)
+  const double blade_reach = half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt));
+  // the jaws must stop short of the blade's stubble-side face: the lever between them is > 0
+  const double jaws_end = -0.5 * L + S.clamp_length;
+  if (!(jaws_end < S.cut_position - blade_reach))
+    throw sim::UserError("cutting run: the clamp's jaws (to x " + sim::fmt("%.4g", jaws_end * 1e3) +
+                         " mm) reach the blade's path (from x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
+                         " mm): the lever from the jaws to the blade must be positive (cutting.clamp_length, "
+                         "cutting.cut_position)");
+  const stem::BandSpec& band = S.geometry.band;
+  if (band.present() && !(band.centre - 0.5 * band.width <= S.cut_position - blade_reach &&
+                          band.centre + 0.5 * band.width >= S.cut_position + blade_reach))
+    throw sim::UserError("cutting run: the refined band (x " + sim::fmt("%.4g", (band.centre - 0.5 * band.width) * 1e3) +
+                         " to " + sim::fmt("%.4g", (band.centre + 0.5 * band.width) * 1e3) +
+                         " mm) must hold the blade's path through the stem (x " +
+                         sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) + " to " +
+                         sim::fmt("%.4g", (S.cut_position + blade_reach) * 1e3) + " mm): widen stem.band_width");
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;
@@ -99,7 +117,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     w.spin_tolerance = rev.tolerance;
   }
   const int wi = s.add_wall(std::move(w));
-  SeparationWatch watch(s, stubble_held, S.cut_position + half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt)));
+  SeparationWatch watch(s, stubble_held, S.cut_position + blade_reach);
   apply_mesh_masses(b, *S.cutter_mesh, S.parts, S.materials.steel.density,
                     {S.cutter_mass_given, S.cutter_inertia_given, S.carriage_mass_given});
   // the rig's carriage is at its feed speed before the stem reaches the cutter: so are the
@@ -120,6 +138,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.substeps = coupling.substeps();
   res.dem_dt = s.dt;
   res.particles = s.model.size();
+  res.band = specimen.band;
   res.clamped = static_cast<int>(clamp.particles.size());
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());
   const double max_travel = S.max_travel > 0 ? S.max_travel : S.geometry.diameter + S.approach_gap + 2e-3;
@@ -217,9 +236,15 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.state.orientation.inverse() * (x - cw.state.origin))) ++res.particles_inside_cutter;
-  // the faces, measured where the pieces started
+  // the faces, measured where the pieces started: in columns of the band's spheres where it has
+  // one (the face lies in it), else of the stem's mean sphere
+  double face_cell = 0;
+  if (band.present())
+    for (int p = 0; p < s.model.size(); ++p)
+      face_cell = face_cell > 0 ? std::min(face_cell, 2 * s.model.radius[p]) : 2 * s.model.radius[p];
   const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
-                                       b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness);
+                                       b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness,
+                                       face_cell);
   res.stubble_face = faces.stubble;
   res.free_face = faces.free_end;
   if (out) {

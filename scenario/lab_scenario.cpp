@@ -136,6 +136,14 @@ static void read_stem_geometry(ScenarioReader& r, stem::CylinderSpec& g) {
   g.layer_pitch = r.quantity("stem.layer_pitch", Dim::length, g.layer_pitch, Range::positive());
   g.rings = r.int_list("stem.rings", g.rings, 3, 1000);
   g.particle_radius = r.quantity("stem.particle_radius", Dim::length, g.particle_radius, Range::positive());
+  // the refined band (stem/packing.hpp, BandSpec); its centre defaults to the middle of the stem,
+  // in a cutting run to the cut plane (read_cutting_setup)
+  g.band.width = r.quantity("stem.band_width", Dim::length, 0.0, Range::non_negative());
+  g.band.rings = r.integer("stem.band_rings", g.band.rings, 2, 60);
+  g.band.centre = r.quantity("stem.band_centre", Dim::length, 0.0);
+  if (g.band.present() && !(std::abs(g.band.centre) + 0.5 * g.band.width < 0.5 * g.length))
+    r.fail("stem.band_width", "", "the refined band must lie inside the stem (x -+" +
+                                      sim::fmt("%.4g mm", 0.5 * g.length * 1e3) + ")");
 }
 
 static void read_dogbone(ScenarioReader& r, stem::DogboneSpec& d) {
@@ -263,6 +271,7 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.bench.sensor_damping = r.number("sensor.damping_N_s_per_m", c.bench.sensor_damping, Range::non_negative());
   c.bench.step = r.quantity("coupling.bullet_step", Dim::time, c.bench.step, Range::positive());
   c.cut_position = r.quantity("cutting.cut_position", Dim::length, c.cut_position);
+  if (!r.has("stem.band_centre")) c.geometry.band.centre = c.cut_position;
   c.clamp_length = r.quantity("cutting.clamp_length", Dim::length, c.clamp_length, Range::positive());
   c.top_clamp_length = r.quantity("cutting.top_clamp_length", Dim::length, 0.0, Range::non_negative());
   c.clamp_stiffness = r.number("cutting.clamp_stiffness_N_per_m", 0.0, Range::non_negative());
@@ -286,6 +295,12 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   if (!(c.top_clamp_length < half_length - c.cut_position))
     r.fail("cutting.top_clamp_length", "", "the top clamp must end above the cut plane (stem to " + mm(half_length) +
                                                ", cut_position " + mm(c.cut_position) + ")");
+  const stem::BandSpec& band = c.geometry.band;
+  if (band.present() && !(band.centre - 0.5 * band.width > -half_length + c.clamp_length))
+    r.fail("stem.band_width", "", "the refined band (from " + mm(band.centre - 0.5 * band.width) +
+                                      ") must end above the clamp's jaws (to " + mm(-half_length + c.clamp_length) + ")");
+  if (band.present() && !(std::abs(band.centre) + 0.5 * band.width < half_length))
+    r.fail("stem.band_width", "", "the refined band must lie inside the stem (x -+" + mm(half_length) + ")");
   return c;
 }
 

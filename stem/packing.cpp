@@ -14,6 +14,22 @@ double Packing::sphere_volume() const {
   return v;
 }
 
+void add_polar_layers(Packing& p, double x_lo, int layers, double layer_pitch, double pitch, int rings,
+                      double radius, double pith_edge, double phloem_edge, bool band) {
+  for (int m = 0; m < layers; ++m) {
+    const double x = x_lo + (m + 0.5) * layer_pitch;
+    for (int k = 0; k <= rings; ++k) {
+      const double rho = k * pitch;
+      const Tissue t = rho < pith_edge ? pith : rho >= phloem_edge ? phloem : xylem;
+      const int n = k == 0 ? 1 : 6 * k;
+      for (int j = 0; j < n; ++j) {
+        const double a = 2 * kPi * j / n;
+        p.sites.push_back({sim::Vec3(x, rho * std::cos(a), rho * std::sin(a)), radius, t, m, k, band});
+      }
+    }
+  }
+}
+
 Packing pack_cylinder(const CylinderSpec& spec) {
   if (!(spec.diameter > 0)) throw UserError("stem diameter must be positive");
   if (!(spec.length > 0)) throw UserError("stem length must be positive");
@@ -46,7 +62,44 @@ Packing pack_cylinder(const CylinderSpec& spec) {
     p.ring_centroid.push_back(rc);
     r_in = r_out;
   }
+  // the refined band: the coarse layers whose cells meet it give way to it
+  const BandSpec& band = spec.band;
+  int band_first = p.layers, band_last = -1;  // coarse layers replaced
+  if (band.present()) {
+    const double lo = band.centre - 0.5 * band.width, hi = band.centre + 0.5 * band.width;
+    if (!(lo > -0.5 * spec.length && hi < 0.5 * spec.length))
+      throw UserError("the refined band (x " + std::to_string(lo * 1e3) + " to " + std::to_string(hi * 1e3) +
+                      " mm) must lie inside the stem (x -+" + std::to_string(0.5 * spec.length * 1e3) + " mm)");
+    if (band.rings < 2 || band.rings > 60) throw UserError("the refined band's rings must be 2..60");
+    if (!(band.radius_fraction > 0 && band.radius_fraction <= 0.5))
+      throw UserError("the refined band's radius fraction must be in (0, 0.5]: spheres must not overlap");
+    for (int L = 0; L < p.layers; ++L) {
+      const double a = -0.5 * spec.length + L * p.layer_thickness, b = a + p.layer_thickness;
+      if (b > lo && a < hi) { band_first = std::min(band_first, L); band_last = L; }
+    }
+    p.band_lo = -0.5 * spec.length + band_first * p.layer_thickness;
+    p.band_hi = -0.5 * spec.length + (band_last + 1) * p.layer_thickness;
+    p.band_pitch = R / (band.rings + 0.5);
+    p.band_layers = std::max(1, static_cast<int>(std::lround((p.band_hi - p.band_lo) / p.band_pitch)));
+    p.band_layer_pitch = (p.band_hi - p.band_lo) / p.band_layers;
+    p.band_radius = band.radius_fraction * std::min(p.band_pitch, p.band_layer_pitch);
+    p.band_per_layer = 1 + 3 * band.rings * (band.rings + 1);
+    if (!(p.band_radius < spec.particle_radius) || !(p.band_layer_pitch < p.layer_thickness))
+      throw UserError("the refined band (" + std::to_string(band.rings) + " rings: spheres of " +
+                      std::to_string(p.band_radius * 1e3) + " mm) must be finer than the stem's " +
+                      std::to_string(spec.particle_radius * 1e3) + " mm spheres");
+  }
+  // the band's tissues follow the coarse rings: the pith inside the central cell's radius, the
+  // phloem from the outermost ring's inner edge on
+  const double pith_edge = p.ring_outer.front();
+  const double phloem_edge = p.ring_outer[p.ring_outer.size() - 2];
+  auto add_band = [&]() {
+    add_polar_layers(p, p.band_lo, p.band_layers, p.band_layer_pitch, p.band_pitch, band.rings, p.band_radius,
+                     pith_edge, phloem_edge, true);
+  };
   for (int L = 0; L < p.layers; ++L) {
+    if (L == band_first) add_band();
+    if (L >= band_first && L <= band_last) continue;
     const double x = -0.5 * spec.length + (L + 0.5) * p.layer_thickness;
     p.sites.push_back({sim::Vec3(x, 0, 0), spec.particle_radius, pith, L, 0});  // the central cell
     for (size_t k = 0; k < spec.rings.size(); ++k) {
@@ -61,6 +114,7 @@ Packing pack_cylinder(const CylinderSpec& spec) {
       }
     }
   }
+  if (p.has_band()) p.layers -= band_last - band_first + 1;  // the coarse layers that are left
   // Spheres must not overlap at the start: a bonded packing begins stress-free.
   double dmin = p.layer_thickness;
   for (size_t k = 1; k < p.ring_centroid.size(); ++k) {

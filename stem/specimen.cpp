@@ -1,5 +1,7 @@
 #include "stem/specimen.hpp"
 
+#include "stem/lattice_transfer.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -41,13 +43,21 @@ BondSpec BondSpec::scaled_to(double r) const {
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond) {
   const double area = sim::kPi * 0.25 * geo.diameter * geo.diameter;
-  return build_specimen(s, pack_cylinder(geo), area * geo.length, area, mat, bond);
+  const Packing p = pack_cylinder(geo);
+  if (!p.has_band()) return build_specimen(s, p, area * geo.length, area, mat, bond);
+  const BandBonds band = band_bonds(geo, mat, bond);
+  SpecimenInfo info = build_specimen(s, p, area * geo.length, area, mat, bond, &band);
+  info.band = describe_band(p, band);
+  return info;
 }
 
 SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem, double section_area,
-                            const MaterialSpec& mat, const BondSpec& bond_given) {
+                            const MaterialSpec& mat, const BondSpec& bond_given, const BandBonds* band) {
   if (p.sites.empty()) throw sim::UserError("the specimen packing holds no sphere");
-  const BondSpec bond = bond_given.scaled_to(p.sites.front().radius);
+  if (p.has_band() && !band) throw std::logic_error("build_specimen: a banded packing needs its BandBonds");
+  const SphereSite& coarse_site =
+      *std::find_if(p.sites.begin(), p.sites.end(), [](const SphereSite& x) { return !x.band; });
+  const BondSpec bond = bond_given.scaled_to(coarse_site.radius);
   // materials: the xylem (the stem's material) 0 and steel 1, as the fixtures expect
   // (stem/fixtures.hpp), then a material for each other tissue that has its own
   const int m_stem = s.materials.add(mat.stem);
@@ -71,8 +81,21 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   }
   SpecimenInfo info;
   info.stem_mass = mat.stem.density * v_stem;
-  // "bulk": every sphere's density is its tissue's x (the solid's volume / the spheres')
-  const double v_spheres = p.sphere_volume();  // once: per sphere it made the build O(N^2)
+  // "bulk": every sphere's density is its tissue's x (the solid's volume / the spheres'); with a
+  // refined band, the band and the coarse stem each weigh what their own volume of stem weighs
+  // (the band's lattice fills space more densely)
+  double v_spheres = p.sphere_volume();  // once: per sphere it made the build O(N^2)
+  double band_fill = 1;                  // the band's (solid / spheres) over the coarse stem's
+  if (p.has_band()) {
+    double v_band_spheres = 0;
+    for (const auto& x : p.sites)
+      if (x.band) v_band_spheres += 4.0 / 3.0 * sim::kPi * x.radius * x.radius * x.radius;
+    const double v_band = section_area * (p.band_hi - p.band_lo);
+    const double coarse_fill = (v_stem - v_band) / (v_spheres - v_band_spheres);
+    band_fill = v_band / v_band_spheres / coarse_fill;
+    v_spheres -= v_band_spheres;
+    v_stem -= v_band;
+  }
   auto sphere_density = [&](double rho) { return mat.mass_from_bulk ? rho * v_stem / v_spheres : rho; };
   info.particle_density = sphere_density(mat.stem.density);
   info.z_min = 1e300;
@@ -80,7 +103,8 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   for (size_t k = 0; k < p.sites.size(); ++k) {
     const auto& site = p.sites[k];
     const int m = tissue_material[site.tissue];
-    s.model.add(static_cast<std::int64_t>(k), site.radius, sphere_density(s.materials[m].density), m, site.tissue);
+    const double rho = sphere_density(s.materials[m].density) * (site.band && mat.mass_from_bulk ? band_fill : 1.0);
+    s.model.add(static_cast<std::int64_t>(k), site.radius, rho, m, site.tissue);
     info.z_min = std::min(info.z_min, site.x.z() - site.radius);
     info.z_max = std::max(info.z_max, site.x.z() + site.radius);
   }
@@ -89,16 +113,29 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   if (!(bond.contact_radius_factor >= 1.0))
     throw sim::UserError("bond contact radius factor must be at least 1");
   const sim::Vec3 axis = sim::Vec3::UnitX();  // the grain: every packing's axis is x
-  const GrainSpec& g = bond.grain;
+  // a pair's values: the coarse stem's, the band's, or the band's x the interface factors
+  // (stem/lattice_transfer.hpp)
+  struct Factors { double kn = 1, ks = 1, strength = 1; };
+  auto values_for = [&](int a, int b) -> std::pair<const BondSpec*, Factors> {
+    if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
+    if (p.sites[a].band && p.sites[b].band) return {&band->band.bond, {}};
+    const double L = (s.state.x[b] - s.state.x[a]).norm();
+    return {&band->band.bond,
+            {band->interface_kn, band->interface_ks, band->interface_kn * L / band->band_layer_pitch}};
+  };
   info.bonds = sim::create_bonds(
       s.bond_model, s.model, s.state, bond.contact_radius_factor, [&](int a, int b) {
+        const auto [spec, factors] = values_for(a, b);
+        const BondSpec& v = *spec;
         const double theta = grain_angle(s.state.x[b] - s.state.x[a], axis);
         const Tissue ta = static_cast<Tissue>(s.model.tag[a]), tb = static_cast<Tissue>(s.model.tag[b]);
         const TissueSpec &sa = mat.tissues.of(ta), &sb = mat.tissues.of(tb);
         const TissueBondFactors f = bond_factors_between(sa.bond, sb.bond);
-        sim::BondParams q{g.kn.at(bond.kn, theta) * f.kn, g.ks.at(bond.ks, theta) * f.ks,
-                          g.sigma.at(bond.sigma_max, theta) * f.sigma, g.tau.at(bond.tau_max, theta) * f.tau,
-                          g.disk.at(bond.disk_radius(s.model.radius[a], s.model.radius[b]), theta), theta};
+        const GrainSpec& g = v.grain;  // the band's lattice has its own across-grain stiffness ratios
+        sim::BondParams q{g.kn.at(v.kn, theta) * f.kn * factors.kn, g.ks.at(v.ks, theta) * f.ks * factors.ks,
+                          g.sigma.at(v.sigma_max, theta) * f.sigma * factors.strength,
+                          g.tau.at(v.tau_max, theta) * f.tau * factors.strength,
+                          g.disk.at(v.disk_radius(s.model.radius[a], s.model.radius[b]), theta), theta};
         q.softening = bond.softening;
         // scatter with the wider spread of the two tissues (the smaller Weibull shape)
         double m = sa.weibull_shape > 0 ? sa.weibull_shape : sb.weibull_shape;

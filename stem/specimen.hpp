@@ -70,6 +70,7 @@ struct SpecimenInfo {
   // the bond parameters as built (after BondSpec::scaled_to)
   double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
   double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
+  std::string band;  // the refined band and its bond values, for the run log ("" = none)
 };
 
 // How many bonds of each family join each pair of tissues (for the run log and the tests).
@@ -91,10 +92,12 @@ double affine_axial_modulus_in(const sim::BondModel& bonds, const sim::ParticleS
 // Adds a packed specimen (material 0 = stem, 1 = steel) to an empty simulation. `bulk_volume`
 // (m^3) is the solid's volume, for the sphere density; `section_area` (m^2), if positive, gives
 // the affine axial modulus estimate over the bonds' axial span.
+// A packing with a refined band needs the band's values (stem/lattice_transfer.hpp: band_bonds).
+struct BandBonds;
 SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double bulk_volume, double section_area,
-                            const MaterialSpec& mat, const BondSpec& bond);
+                            const MaterialSpec& mat, const BondSpec& bond, const BandBonds* band = nullptr);
 
-// The stem cylinder (pack_cylinder) as above.
+// The stem cylinder (pack_cylinder) as above, with its refined band if geo has one.
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond);
 

@@ -1,5 +1,7 @@
 #include "stem/tension_test.hpp"
 
+#include "stem/lattice_transfer.hpp"
+
 #include <sstream>
 
 #include <cmath>
@@ -10,52 +12,22 @@ namespace {
 
 // The bond values of a scenario belong to the standard stem packing (CylinderSpec defaults,
 // spheres of bond.reference_radius). The dog-bone's finer polar lattice has another bond
-// density, so the values are carried over to keep the two macroscopic quantities a user
-// calibrates (docs/parameters.md, "Finer packings"):
-//  - the affine axial modulus E_aff (Sum A L^2 (k_n n_x^4 + k_s n_x^2 (1 - n_x^2)) / V): k_n and
-//    k_s are scaled by E_aff(reference) / E_aff(neck);
-//  - the affine axial strength: under a uniform axial strain eps the axial bonds (n_x = 1, length
-//    L) carry sigma = k_n L eps, so the lattice fails at S = E_aff sigma_max / (k_n L); sigma_max
-//    and tau_max are scaled by (k_n L)_neck / (k_n L)_reference.
-// The disk radius of the absolute reading scales with the sphere radius (BondSpec::scaled_to).
-struct Transfer {
-  BondSpec bond;
-  double modulus_reference = 0, modulus_neck = 0;  // Pa, affine, before the correction
-};
-
-Transfer transfer_to_dogbone(const LabSetup& setup, const Packing& p) {
-  Transfer t;
-  const BondSpec& given = setup.bond;
-  CylinderSpec ref;  // the standard stem's packing
-  if (given.reference_radius > 0) ref.particle_radius = given.reference_radius;
-  ref.length = 20 * ref.layer_pitch;
-  // the reference is the xylem's lattice: the dog-bone is machined out of the wood (no bark,
-  // no pith), so its neck must carry the xylem's modulus, not the layered stem's
+// density, so the values are carried over (stem/lattice_transfer.hpp) to keep the affine axial
+// modulus and strength of the neck (bonds with both ends in the neck, a pitch clear of its
+// ends; docs/parameters.md, "Finer packings"). The reference is the xylem's lattice: the
+// dog-bone is machined out of the wood (no bark, no pith), so its neck must carry the xylem's
+// modulus, not the layered stem's.
+LatticeTransfer transfer_to_dogbone(const LabSetup& setup, const Packing& p) {
   MaterialSpec xylem = setup.materials;
   xylem.tissues = TissueSet{};
   xylem.tissues.xylem = setup.materials.tissues.xylem;
-  sim::Simulation s_ref;
-  const SpecimenInfo info_ref = build_cylinder_specimen(s_ref, ref, xylem, given);
-  t.modulus_reference = info_ref.affine_axial_modulus;
-  const double kL_ref = info_ref.bond_kn * ref.layer_pitch;  // k_n x the axial bond length
-
-  BondSpec trial = given.scaled_to(p.sites.front().radius);
-  trial.reference_radius = 0;  // already scaled
-  sim::Simulation s_fine;
-  build_specimen(s_fine, p, 1.0, 0.0, xylem, trial);
   const double h = p.layer_thickness, neck = setup.dogbone.neck_length;
   const double rn = 0.5 * setup.dogbone.neck_diameter;
-  t.modulus_neck = affine_axial_modulus_in(s_fine.bond_model, s_fine.state, -0.5 * neck + h, 0.5 * neck - h,
-                                           sim::kPi * rn * rn);
-  if (!(t.modulus_neck > 0)) throw sim::UserError("dog-bone neck too short to carry the bond values over (no bonds)");
-  const double f = t.modulus_reference / t.modulus_neck;
-  t.bond = trial;
-  t.bond.kn *= f;
-  t.bond.ks *= f;
-  const double strength = (t.bond.kn * h) / kL_ref;
-  t.bond.sigma_max *= strength;
-  t.bond.tau_max *= strength;
-  return t;
+  try {
+    return carry_to_lattice(setup.bond, xylem, p, -0.5 * neck + h, 0.5 * neck - h, sim::kPi * rn * rn);
+  } catch (const sim::UserError&) {
+    throw sim::UserError("dog-bone neck too short to carry the bond values over (no bonds)");
+  }
 }
 
 }  // namespace
@@ -70,14 +42,14 @@ LabRig build_tension_rig(const LabSetup& setup) {
   sim::Simulation& s = *rig.sim;
   s.settings = setup.solver;
   const Packing p = pack_dogbone(d);
-  const Transfer t = transfer_to_dogbone(setup, p);
+  const LatticeTransfer t = transfer_to_dogbone(setup, p);
   // (no affine modulus over the whole specimen: the bonds span shoulders and neck alike)
   rig.specimen = build_specimen(s, p, d.volume(), 0.0, setup.materials, t.bond);
   rig.specimen.affine_axial_modulus = t.modulus_reference;  // the neck's, after the transfer
   rig.notes = "bond values carried to the dog-bone lattice: k_n, k_s x " +
               std::to_string(t.bond.kn / setup.bond.kn) + ", strengths x " +
               std::to_string(t.bond.sigma_max / setup.bond.sigma_max) + " (affine neck modulus before: " +
-              std::to_string(t.modulus_neck) + " Pa, reference " + std::to_string(t.modulus_reference) + " Pa)";
+              std::to_string(t.modulus_fine) + " Pa, reference " + std::to_string(t.modulus_reference) + " Pa)";
   const double half = 0.5 * p.layers * p.layer_thickness;
   sim::Clamp left, right;
   left.name = "grip_left";

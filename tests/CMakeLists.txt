@@ -1,7 +1,7 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_bond.cpp test_bond_softening.cpp test_csv.cpp test_result_files.cpp test_beam.cpp
   test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
-  test_balance.cpp test_lab.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
+  test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
   test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_findings.cpp test_mass_scaling.cpp
   test_spin_rebuild.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp)
@@ -213,6 +213,20 @@ add_test(NAME cli.compare_repeats_without_scatter_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "compare_repeats_without_scatter.toml: key 'compare.repeats' = 3: repeats differ only in bond.scatter_seed, and .*cutting.toml .*has no strength scatter"
           ${PROJECT_BINARY_DIR}/stemcut compare ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_repeats_without_scatter.toml
           --out ${PROJECT_BINARY_DIR}/test_out/compare_bad_repeats
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The fixture and the refined band against the blade's path (issue 14): one clear error each.
+set(CUT_REDUCED ${PROJECT_SOURCE_DIR}/scenarios/tests/reduced/cutting.toml)
+add_test(NAME cli.jaws_in_the_blade_path_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the clamp's jaws \\(to x -11.5 mm\\) reach the blade's path \\(from x -12 mm\\): the lever from the jaws to the blade must be positive"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "cutting.clamp_length=\"13.5 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/jaws_in_path
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.band_into_the_jaws_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'stem.band_width'.*the refined band \\(from -18 mm\\) must end above the clamp's jaws \\(to -15 mm\\)"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"15 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_in_jaws
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.band_narrower_than_the_blade_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band \\(x -11.5 to -9.5 mm\\) must hold the blade's path through the stem \\(x -12 to -9 mm\\)"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"2 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_narrow
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME output.paraview_renders_the_reduced_cut
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh ${PROJECT_BINARY_DIR}/test_out/cutting

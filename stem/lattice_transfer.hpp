@@ -1,0 +1,53 @@
+#pragma once
+// Carrying a scenario's bond values from the reference lattice (the standard stem O-grid with
+// spheres of bond.reference_particle_radius) to a finer polar lattice: the dog-bone's, and the
+// refined band across a cut stem (docs/parameters.md, "Finer packings" and "The refined band").
+#include "stem/specimen.hpp"
+
+namespace stem {
+
+// The values carried to a finer lattice: k_n, k_s scaled so that its affine axial modulus over
+// the slab x_lo..x_hi equals the reference lattice's, then sigma_max, tau_max by
+// (k_n h)_fine / (k_n L)_reference, so that it fails at the same uniform axial strain
+// (h: the fine lattice's layer pitch, L: the reference's).
+struct LatticeTransfer {
+  BondSpec bond;                                   // scaled to the fine spheres (reference_radius 0)
+  double modulus_reference = 0, modulus_fine = 0;  // Pa, affine, before the correction
+  double stiffness_factor = 1, strength_factor = 1;  // on the given k_n, k_s and on its strengths
+  double reference_kL = 0;                         // (k_n L) of the reference's axial bonds, N/m^2
+  // carry_to_lattice_moduli only: the reference's moduli and the fine lattice's after the match (Pa)
+  double E_L = 0, E_T = 0, G_LT = 0, fine_E_L = 0, fine_E_T = 0, fine_G_LT = 0;
+  double shear_stiffness_factor = 1, across_ratio_factor = 1;  // on the given k_s and across ratios
+};
+
+// `reference_materials`: the material the reference lattice is built of (the xylem's alone for
+// a machined dog-bone). Throws sim::UserError if the slab holds no bond.
+LatticeTransfer carry_to_lattice(const BondSpec& given, const MaterialSpec& reference_materials,
+                                 const Packing& fine, double x_lo, double x_hi, double section_area);
+
+// As carry_to_lattice, but matching the reference's three affine moduli E_L, E_T and G_LT
+// (stem/lattice_moduli.hpp), not E_L alone: a cut loads its band across the grain and in shear,
+// and the band's polar lattice, with its diagonal bonds, is 1.5 times stiffer there than the
+// O-grid at equal E_L. Newton's method on three factors: on k_n and k_s along the grain and on
+// both across-grain stiffness ratios. Strengths then by the rule above. Throws sim::UserError if
+// it does not converge.
+LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpec& reference_materials,
+                                        const Packing& fine, double x_lo, double x_hi, double section_area);
+
+// The bond values of a stem with a refined band (CylinderSpec::band): the band's bonds carried
+// by carry_to_lattice_moduli from the xylem's reference lattice; the bonds that join the band to
+// the coarse stem take the band's values x `interface_kn` on k_n and k_s, fixed so that the
+// joined stem stores the uniform stem's affine strain energy under an axial strain (the sums
+// over all bonds of the energy density of lattice_moduli.hpp), and strengths x interface_kn x
+// (L / h): each breaks at the reference's axial strain along its own length L.
+struct BandBonds {
+  LatticeTransfer band;
+  double interface_kn = 1, interface_ks = 1;
+  double shear_energy_ratio = 1;  // the joined stem's affine LT shear energy / the uniform stem's
+  double band_layer_pitch = 0;  // h, m
+  int interface_bonds = 0;
+};
+BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const BondSpec& given);
+std::string describe_band(const Packing& p, const BandBonds& b);
+
+}  // namespace stem

@@ -1,0 +1,139 @@
+// The refined band across a stem (stem/packing.hpp BandSpec, stem/lattice_transfer.hpp): it
+// replaces whole coarse layers without gaps or overlaps, every sphere is bonded, its bonds are
+// the pairs a brute-force search finds, its lattice has the stem lattice's moduli, and the
+// joined stem keeps the uniform stem's affine axial stiffness. (A bending run through the band
+// is a scenario run, docs/stem.md "The refined band": the full bending test, 2 min with a band.)
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "scenario/lab_scenario.hpp"
+#include "stem/lattice_moduli.hpp"
+#include "stem/lattice_transfer.hpp"
+
+namespace {
+
+stem::CylinderSpec banded_stem() {
+  stem::CylinderSpec g;
+  g.length = 12e-3;
+  g.band.width = 3e-3;
+  g.band.centre = 0.4e-3;
+  g.band.rings = 5;
+  return g;
+}
+
+stem::LabSetup reduced_bending() {
+  scenario::ScenarioReader r("scenarios/tests/reduced/bending.toml");
+  auto s = scenario::read_lab_setup(r);
+  r.check_all_used();
+  s.solver.threads = 1;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("A refined band replaces whole coarse layers, with no sphere overlapping another", "[band]") {
+  const stem::CylinderSpec g = banded_stem();
+  const stem::Packing p = stem::pack_cylinder(g);
+  const stem::Packing coarse = stem::pack_cylinder([&] { stem::CylinderSpec c = g; c.band = stem::BandSpec{}; return c; }());
+  REQUIRE(p.has_band());
+  const double t = coarse.layer_thickness;
+  // the band spans whole coarse layers and holds the asked-for width
+  CHECK(p.band_lo <= g.band.centre - 0.5 * g.band.width);
+  CHECK(p.band_hi >= g.band.centre + 0.5 * g.band.width);
+  CHECK(std::remainder(p.band_lo + 0.5 * g.length, t) == Approx(0).margin(1e-12));
+  CHECK(p.band_hi - p.band_lo < g.band.width + 2 * t);
+  const int replaced = static_cast<int>(std::lround((p.band_hi - p.band_lo) / t));
+  CHECK(p.layers == coarse.layers - replaced);
+  CHECK(p.band_per_layer == 1 + 3 * 5 * 6);
+  CHECK(static_cast<int>(p.sites.size()) == p.layers * p.per_layer + p.band_layers * p.band_per_layer);
+  // every band site inside the band, every coarse one outside it
+  for (const auto& s : p.sites) {
+    if (s.band) CHECK((s.x.x() > p.band_lo && s.x.x() < p.band_hi));
+    else CHECK((s.x.x() < p.band_lo || s.x.x() > p.band_hi));
+  }
+  // brute force: no two spheres overlap
+  double worst = 1e300;
+  for (size_t a = 0; a < p.sites.size(); ++a)
+    for (size_t b = a + 1; b < p.sites.size(); ++b)
+      worst = std::min(worst, (p.sites[a].x - p.sites[b].x).norm() / (p.sites[a].radius + p.sites[b].radius));
+  CHECK(worst >= 1 - 1e-12);
+}
+
+TEST_CASE("Every sphere of a banded stem is bonded, and its bonds are the pairs a brute-force search finds",
+          "[band]") {
+  const stem::CylinderSpec g = banded_stem();
+  const stem::Packing p = stem::pack_cylinder(g);
+  const auto setup = reduced_bending();
+  sim::Simulation s;
+  const stem::SpecimenInfo info = stem::build_cylinder_specimen(s, g, setup.materials, setup.bond);
+  INFO(info.band);
+  REQUIRE(s.model.size() == static_cast<int>(p.sites.size()));
+  const auto& bm = s.bond_model;
+  std::vector<int> degree(s.model.size(), 0);
+  int band_bonds = 0, interface_bonds = 0;
+  for (int k = 0; k < bm.size(); ++k) {
+    ++degree[bm.i[k]];
+    ++degree[bm.j[k]];
+    const bool bi = p.sites[bm.i[k]].band, bj = p.sites[bm.j[k]].band;
+    if (bi || bj) ++band_bonds;
+    if (bi != bj) ++interface_bonds;
+  }
+  for (int d : degree) REQUIRE(d > 0);
+  // brute force over every pair with a band sphere
+  const double f = setup.bond.contact_radius_factor;
+  int expected = 0, expected_interface = 0;
+  for (size_t a = 0; a < p.sites.size(); ++a)
+    for (size_t b = a + 1; b < p.sites.size(); ++b) {
+      if (!p.sites[a].band && !p.sites[b].band) continue;
+      if ((p.sites[a].x - p.sites[b].x).norm() < f * (p.sites[a].radius + p.sites[b].radius)) {
+        ++expected;
+        if (p.sites[a].band != p.sites[b].band) ++expected_interface;
+      }
+    }
+  CHECK(band_bonds == expected);
+  CHECK(interface_bonds == expected_interface);
+  CHECK(interface_bonds > 0);
+  // every coarse sphere next to the band is bonded into it (no gap at the joins)
+  const double t = p.layer_thickness;
+  for (int i = 0; i < s.model.size(); ++i) {
+    if (p.sites[i].band) continue;
+    const double x = p.sites[i].x.x();
+    if (std::abs(x - p.band_lo) > t && std::abs(x - p.band_hi) > t) continue;
+    bool joined = false;
+    for (int k = 0; k < bm.size(); ++k)
+      if ((bm.i[k] == i && p.sites[bm.j[k]].band) || (bm.j[k] == i && p.sites[bm.i[k]].band)) joined = true;
+    CHECK(joined);
+  }
+}
+
+TEST_CASE("The joined stem stores the uniform stem's affine energy in axial strain, and within 20 % in LT shear and across", "[band]") {
+  const stem::CylinderSpec g = banded_stem();
+  const auto setup = reduced_bending();
+  stem::CylinderSpec u = g;
+  u.band = stem::BandSpec{};
+  sim::Simulation sj, su;
+  const auto info = stem::build_cylinder_specimen(sj, g, setup.materials, setup.bond);
+  stem::build_cylinder_specimen(su, u, setup.materials, setup.bond);
+  INFO(info.band);
+  Eigen::Matrix3d axial = Eigen::Matrix3d::Zero(), shear = Eigen::Matrix3d::Zero(), across = Eigen::Matrix3d::Zero();
+  axial(0, 0) = 1;
+  shear(0, 1) = shear(1, 0) = 0.5;
+  across(1, 1) = 1;
+  auto energy = [](const sim::Simulation& s, const Eigen::Matrix3d& e) {
+    return stem::affine_energy_density(s.bond_model, s.state, e, -1, 1, 1);  // every bond, the same volume
+  };
+  CHECK(energy(sj, axial) == Approx(energy(su, axial)).epsilon(1e-9));
+  // in LT shear and across the grain the band is matched in its own lattice (G_LT, E_T), not in
+  // the joins, whose oblique bonds carry shear through k_n: within 20 % on this 12 mm stem
+  const stem::BandBonds bb = stem::band_bonds(g, setup.materials, setup.bond);
+  CHECK(energy(sj, shear) / energy(su, shear) == Approx(bb.shear_energy_ratio).epsilon(1e-9));
+  CHECK(energy(sj, shear) == Approx(energy(su, shear)).epsilon(0.20));
+  CHECK(energy(sj, across) == Approx(energy(su, across)).epsilon(0.20));
+  // the band's own lattice has the stem lattice's three affine moduli
+  const stem::BandBonds b = stem::band_bonds(g, setup.materials, setup.bond);
+  CHECK(b.band.fine_E_L == Approx(b.band.E_L).epsilon(1e-6));
+  CHECK(b.band.fine_E_T == Approx(b.band.E_T).epsilon(1e-6));
+  CHECK(b.band.fine_G_LT == Approx(b.band.G_LT).epsilon(1e-6));
+  CHECK(b.interface_kn > 0);
+  CHECK(b.interface_ks > 0);
+}
