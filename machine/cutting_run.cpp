@@ -91,13 +91,17 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
                          " mm): the lever from the jaws to the blade must be positive (cutting.clamp_length, "
                          "cutting.cut_position)");
   const stem::BandSpec& band = S.geometry.band;
-  if (band.present() && !(band.centre - 0.5 * band.width <= S.cut_position - blade_reach &&
-                          band.centre + 0.5 * band.width >= S.cut_position + blade_reach))
-    throw sim::UserError("cutting run: the refined band (x " + sim::fmt("%.4g", (band.centre - 0.5 * band.width) * 1e3) +
-                         " to " + sim::fmt("%.4g", (band.centre + 0.5 * band.width) * 1e3) +
-                         " mm) must hold the blade's path through the stem (x " +
-                         sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) + " to " +
-                         sim::fmt("%.4g", (S.cut_position + blade_reach) * 1e3) + " mm): widen stem.band_width");
+  // (two of its layers clear of each end: the join zone there never breaks, stem/specimen.cpp)
+  if (band.present()) {
+    const stem::Packing packing = stem::pack_cylinder(S.geometry);
+    const double lo = packing.band_lo + 2 * packing.band_layer_pitch, hi = packing.band_hi - 2 * packing.band_layer_pitch;
+    if (!(lo <= S.cut_position - blade_reach && hi >= S.cut_position + blade_reach))
+      throw sim::UserError("cutting run: the refined band's breakable part (x " + sim::fmt("%.4g", lo * 1e3) + " to " +
+                           sim::fmt("%.4g", hi * 1e3) + " mm, two band layers inside its ends) must hold the blade's "
+                           "path through the stem (x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
+                           " to " + sim::fmt("%.4g", (S.cut_position + blade_reach) * 1e3) +
+                           " mm): widen stem.band_width");
+  }
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;

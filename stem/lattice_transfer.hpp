@@ -38,8 +38,8 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
 // by carry_to_lattice_moduli from the xylem's reference lattice; the bonds that join the band to
 // the coarse stem take the band's values x `interface_kn` on k_n and k_s, fixed so that the
 // joined stem stores the uniform stem's affine strain energy under an axial strain (the sums
-// over all bonds of the energy density of lattice_moduli.hpp), and strengths x interface_kn x
-// (L / h): each breaks at the reference's axial strain along its own length L.
+// over all bonds of the energy density of lattice_moduli.hpp). The joins and the bonds of the
+// band's first and last layer never break (the join zone: build_specimen).
 struct BandBonds {
   LatticeTransfer band;
   double interface_kn = 1, interface_ks = 1;

@@ -116,12 +116,18 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   // a pair's values: the coarse stem's, the band's, or the band's x the interface factors
   // (stem/lattice_transfer.hpp)
   struct Factors { double kn = 1, ks = 1, strength = 1; };
+  // the band's join zone: the joins and every bond of the band's first and last layer stay
+  // elastic (the two lattices meet there, and the meeting concentrates stress that the stem does
+  // not have: docs/stem.md, "The refined band")
+  auto in_join_zone = [&](int a) {
+    return p.sites[a].band && (p.sites[a].layer == 0 || p.sites[a].layer == p.band_layers - 1);
+  };
+  constexpr double unbreakable = 1e300;
   auto values_for = [&](int a, int b) -> std::pair<const BondSpec*, Factors> {
     if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
-    if (p.sites[a].band && p.sites[b].band) return {&band->band.bond, {}};
-    const double L = (s.state.x[b] - s.state.x[a]).norm();
-    return {&band->band.bond,
-            {band->interface_kn, band->interface_ks, band->interface_kn * L / band->band_layer_pitch}};
+    if (p.sites[a].band && p.sites[b].band)
+      return {&band->band.bond, {1, 1, in_join_zone(a) || in_join_zone(b) ? unbreakable : 1.0}};
+    return {&band->band.bond, {band->interface_kn, band->interface_ks, unbreakable}};
   };
   info.bonds = sim::create_bonds(
       s.bond_model, s.model, s.state, bond.contact_radius_factor, [&](int a, int b) {

@@ -13,16 +13,16 @@ struct Piece {
   double x_lo = 0, x_hi = 0, area = 0;
 };
 
-void build_piece(Piece& P, const CylinderSpec& geo_in, const MaterialSpec& mat, const BondSpec& bond_in) {
-  CylinderSpec geo = geo_in;
-  geo.length = 20 * geo.layer_pitch;
+// The piece: the packing's spheres, its boundary (the two end layers and the outer ring) fixed.
+void build_piece(Piece& P, const Packing& packing, double section_area, double length, const MaterialSpec& mat,
+                 const BondSpec& bond_in) {
   BondSpec bond = bond_in;
   bond.sigma_max = bond.tau_max = 1e300;  // elastic only
   P.s = sim::Simulation{};
   P.s.settings.gravity.setZero();
   P.s.settings.local_damping = 0.7;
   P.s.settings.threads = 1;  // 340 spheres: one thread is fastest, and never oversubscribed
-  build_cylinder_specimen(P.s, geo, mat, bond);
+  build_specimen(P.s, packing, section_area * length, section_area, mat, bond);
   const int n = P.s.model.size();
   P.x0 = P.s.state.x;
   double xmin = 1e300, xmax = -1e300, rmax = 0;
@@ -32,7 +32,7 @@ void build_piece(Piece& P, const CylinderSpec& geo_in, const MaterialSpec& mat, 
     rmax = std::max(rmax, std::hypot(x.y(), x.z()));
   }
   P.boundary.assign(n, 0);
-  const double tol = 1e-3 * geo.layer_pitch;
+  const double tol = 1e-3 * packing.layer_thickness;
   for (int p = 0; p < n; ++p) {
     const auto& x = P.x0[p];
     if (x.x() < xmin + tol || x.x() > xmax - tol || std::hypot(x.y(), x.z()) > rmax - tol) {
@@ -42,7 +42,7 @@ void build_piece(Piece& P, const CylinderSpec& geo_in, const MaterialSpec& mat, 
   }
   P.x_lo = xmin - tol;
   P.x_hi = xmax + tol;
-  P.area = sim::kPi * 0.25 * geo.diameter * geo.diameter;
+  P.area = section_area;
   P.s.prepare();
 }
 
@@ -79,7 +79,8 @@ double relaxed_modulus(Piece& P, const Eigen::Matrix3d& eps, double scale, int r
 
 }  // namespace
 
-VirtualLatticeResult virtual_lattice_test(const CylinderSpec& geo, const MaterialSpec& mat, const BondSpec& bond) {
+VirtualLatticeResult virtual_lattice_test(const Packing& packing, double section_area, const MaterialSpec& mat,
+                                          const BondSpec& bond) {
   VirtualLatticeResult r;
   const double e = 1e-5;
   const int ramp = 3000, hold = 6000;
@@ -90,9 +91,10 @@ VirtualLatticeResult virtual_lattice_test(const CylinderSpec& geo, const Materia
     return m;
   };
   double res = 0;
+  const double length = packing.layers * packing.layer_thickness;
   auto run = [&](int a, int c, BondLoad& load) {
     Piece P;
-    build_piece(P, geo, mat, bond);
+    build_piece(P, packing, section_area, length, mat, bond);
     if (a == 0 && c == 0) r.affine = affine_moduli(P.s.bond_model, P.s.state, P.x_lo, P.x_hi, P.area);
     double here = 0;
     const double m = relaxed_modulus(P, strain(a, c), e * e, ramp, hold, here, load);
@@ -105,6 +107,12 @@ VirtualLatticeResult virtual_lattice_test(const CylinderSpec& geo, const Materia
   r.G_TT = run(1, 2, r.shear_TT);
   r.residual_speed = res;
   return r;
+}
+
+VirtualLatticeResult virtual_lattice_test(const CylinderSpec& geo_in, const MaterialSpec& mat, const BondSpec& bond) {
+  CylinderSpec geo = geo_in;
+  geo.length = 20 * geo.layer_pitch;
+  return virtual_lattice_test(pack_cylinder(geo), sim::kPi * 0.25 * geo.diameter * geo.diameter, mat, bond);
 }
 
 }  // namespace stem

@@ -29,5 +29,10 @@ struct VirtualLatticeResult {
 // `geo`: the stem packing (its length is replaced by 20 layers); strengths are not used (the
 // strain, 1e-5, is far below any break).
 VirtualLatticeResult virtual_lattice_test(const CylinderSpec& geo, const MaterialSpec& mat, const BondSpec& bond);
+// The same test on any packing of a cylinder along x (the refined band's polar lattice): its
+// end layers and outer ring are the boundary; `bond` as build_specimen takes it (carried to the
+// packing's spheres when it has a reference radius, as given when that is 0).
+VirtualLatticeResult virtual_lattice_test(const Packing& packing, double section_area, const MaterialSpec& mat,
+                                          const BondSpec& bond);
 
 }  // namespace stem

@@ -225,7 +225,7 @@ add_test(NAME cli.band_into_the_jaws_is_one_clear_error
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"15 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_in_jaws
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.band_narrower_than_the_blade_is_one_clear_error
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band \\(x -11.5 to -9.5 mm\\) must hold the blade's path through the stem \\(x -12 to -9 mm\\)"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band's breakable part \\(x -11.33 to -9.082 mm, two band layers inside its ends\\) must hold the blade's path through the stem \\(x -12 to -9 mm\\)"
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"2 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_narrow
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME output.paraview_renders_the_reduced_cut
