@@ -13,6 +13,9 @@ catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA
 # The hidden coupled cutting tests (tests/test_cutting.cpp), some 20 s: label `slow`.
 add_test(NAME slow.cutting_thin_wood_stem COMMAND stemcut_tests "[cutting]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slow.cutting_thin_wood_stem PROPERTIES LABELS slow)
+# The study's bending test through a refined band against the uniform stem (tests/test_refined_band.cpp), some 4 min.
+add_test(NAME slow.bending_through_a_refined_band COMMAND stemcut_tests "[band][slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(slow.bending_through_a_refined_band PROPERTIES LABELS slow)
 
 # The command line end to end: a reduced run, its files read back by independent readers.
 set(TINY_OUT ${PROJECT_BINARY_DIR}/test_out/tiny_bending)

@@ -8,6 +8,7 @@
 
 #include "scenario/lab_scenario.hpp"
 #include "stem/lattice_moduli.hpp"
+#include "stem/lab_test.hpp"
 #include "stem/lattice_transfer.hpp"
 
 namespace {
@@ -136,4 +137,30 @@ TEST_CASE("The joined stem stores the uniform stem's affine energy in axial stra
   CHECK(b.band.fine_G_LT == Approx(b.band.G_LT).epsilon(1e-6));
   CHECK(b.interface_kn > 0);
   CHECK(b.interface_ks > 0);
+}
+
+TEST_CASE("A bending run through a refined band between support and indenter has the uniform stem's slope within 3 %",
+          "[.][band][slow]") {
+  // the study's bending test (80 mm span, quasi-static), the band at a quarter of the span where
+  // the beam carries both moment and shear, clear of the indenter and the supports. About 4
+  // minutes on one core: a ctest of the `slow` label. The reduced 32 mm beam is too fast to be
+  // quasi-static for a 3 % comparison (its slopes' R^2 0.95).
+  scenario::ScenarioReader r("scenarios/bending.toml");
+  stem::LabSetup uniform = scenario::read_lab_setup(r);
+  r.check_all_used();
+  stem::LabSetup banded = uniform;
+  banded.geometry.band.width = 3e-3;
+  banded.geometry.band.centre = 20e-3;
+  banded.geometry.band.rings = 6;
+  stem::RunOptions opt;
+  const auto ru = stem::run_lab(uniform, opt);
+  const auto rb = stem::run_lab(banded, opt);
+  INFO("uniform slope " << ru.curve.slope << " N/m (R^2 " << ru.curve.slope_r2 << "), peak " << ru.curve.peak_force
+                        << " N; banded " << rb.curve.slope << " N/m (R^2 " << rb.curve.slope_r2 << "), peak "
+                        << rb.curve.peak_force << " N; " << rb.specimen.band);
+  REQUIRE(ru.curve.slope > 0);
+  CHECK(rb.curve.slope == Approx(ru.curve.slope).epsilon(0.03));
+  CHECK(rb.curve.peak_force == Approx(ru.curve.peak_force).epsilon(0.03));
+  // a band that broke first would end the test early (docs/stem.md: before the join zone, it did)
+  CHECK(rb.curve.disp_at_peak == Approx(ru.curve.disp_at_peak).epsilon(0.03));
 }
