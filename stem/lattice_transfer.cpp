@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "stem/grain.hpp"
 #include "stem/lattice_moduli.hpp"
 
 namespace stem {
@@ -39,6 +40,40 @@ MaterialSpec xylem_only(const MaterialSpec& m) {
   x.tissues = TissueSet{};
   x.tissues.xylem = m.tissues.xylem;
   return x;
+}
+
+// The most loaded bond's affine stress per unit macroscopic stress, for the three loads that
+// set the wood set's strengths (docs/parameters.md, "The wood set"): a fibre bond's normal
+// stress k_n L (n.eps.n) under an axial strain, its shear stress k_s L |eps n - (n.eps.n) n| under
+// an LT shear, and an across bond's normal stress under a transverse strain; each over the
+// lattice's own affine modulus for that load (E_L, G_LT, E_T). Bonds with both ends in x_lo..x_hi.
+struct BondLevers {
+  double fibre_tension = 0, fibre_shear = 0, across_tension = 0;
+};
+
+BondLevers bond_levers(const sim::BondModel& b, const sim::ParticleState& s, double x_lo, double x_hi,
+                       double section_area) {
+  const LatticeModuli m = affine_moduli(b, s, x_lo, x_hi, section_area);
+  Eigen::Matrix3d transverse = Eigen::Matrix3d::Zero();
+  transverse(1, 1) = 1;
+  const Eigen::Matrix3d axial = axial_strain(), shear = shear_strain_LT();
+  BondLevers r;
+  for (int k = 0; k < b.size(); ++k) {
+    const sim::Vec3 &xi = s.x[b.i[k]], &xj = s.x[b.j[k]];
+    if (xi.x() < x_lo || xi.x() > x_hi || xj.x() < x_lo || xj.x() > x_hi) continue;
+    const sim::Vec3 d = xj - xi;
+    const double L = d.norm();
+    const Eigen::Vector3d n = d / L;
+    const GrainFamily f = grain_family(b.grain_angle[k]);
+    if (f == GrainFamily::along) {
+      r.fibre_tension = std::max(r.fibre_tension, b.kn[k] * L * n.dot(axial * n) / m.E_L);
+      const Eigen::Vector3d en = shear * n;
+      r.fibre_shear = std::max(r.fibre_shear, b.ks[k] * L * (en - n.dot(en) * n).norm() / m.G_LT);
+    } else if (f == GrainFamily::across) {
+      r.across_tension = std::max(r.across_tension, b.kn[k] * L * n.dot(transverse * n) / m.E_T);
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -117,9 +152,22 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
     throw sim::UserError("the refined band's lattice cannot take the stem's moduli E_L, E_T and G_LT (misfit " +
                          std::to_string(r.cwiseAbs().maxCoeff()) + " in log; an across-grain ratio would exceed 1)");
   t.bond = with(u);
-  t.strength_factor = (t.bond.kn * fine.layer_thickness) / t.reference_kL;
+  // the strengths: each scaled so that the band's most loaded bond breaks at the reference's
+  // macroscopic stress for the load that sets it (bond_levers; the virtual lattice test of both
+  // lattices agrees within 8 %: docs/parameters.md, "The refined band")
+  sim::Simulation s_band;
+  build_specimen(s_band, fine, 1.0, 0.0, reference_materials, t.bond);
+  const BondLevers lr = bond_levers(s_ref.bond_model, s_ref.state, lo - 1e-12, hi + 1e-12, ref_area);
+  const BondLevers lb = bond_levers(s_band.bond_model, s_band.state, x_lo, x_hi, section_area);
+  if (!(lr.fibre_tension > 0 && lr.fibre_shear > 0 && lr.across_tension > 0 && lb.fibre_tension > 0 &&
+        lb.fibre_shear > 0 && lb.across_tension > 0))
+    throw sim::UserError("the refined band's lattice lacks a bond family (along or across the grain) to carry the strengths to");
+  t.strength_factor = lb.fibre_tension / lr.fibre_tension;
+  t.shear_strength_factor = lb.fibre_shear / lr.fibre_shear;
+  t.across_strength_factor = lb.across_tension / lr.across_tension;
   t.bond.sigma_max = given.sigma_max * t.strength_factor;
-  t.bond.tau_max = given.tau_max * t.strength_factor;
+  t.bond.tau_max = given.tau_max * t.shear_strength_factor;
+  t.bond.grain.sigma.ratio = std::min(1.0, given.grain.sigma.ratio * t.across_strength_factor / t.strength_factor);
   t.stiffness_factor = t.bond.kn / given.kn;
   t.shear_stiffness_factor = t.bond.ks / given.ks;
   t.across_ratio_factor = t.bond.grain.kn.ratio / given.grain.kn.ratio;
@@ -191,7 +239,8 @@ std::string describe_band(const Packing& p, const BandBonds& b) {
     << " layers of " << p.band_per_layer << " spheres of " << p.band_radius * 1e3 << " mm (pitch "
     << p.band_pitch * 1e3 << " mm across, " << p.band_layer_pitch * 1e3 << " mm along); band bonds k_n x "
     << b.band.stiffness_factor << ", k_s x " << b.band.shear_stiffness_factor << ", across-grain stiffness ratios x "
-    << b.band.across_ratio_factor << ", strengths x " << b.band.strength_factor << " of the given values"
+    << b.band.across_ratio_factor << "; strengths: fibre tension x " << b.band.strength_factor << ", fibre shear x "
+    << b.band.shear_strength_factor << ", across tension x " << b.band.across_strength_factor << " of the given values"
     << "; its affine moduli E_L " << b.band.fine_E_L / 1e9 << ", E_T " << b.band.fine_E_T / 1e9 << ", G_LT "
     << b.band.fine_G_LT / 1e9 << " GPa (the stem's lattice: " << b.band.E_L / 1e9 << ", " << b.band.E_T / 1e9 << ", "
     << b.band.G_LT / 1e9 << "); " << b.interface_bonds << " bonds join it to the stem at x " << b.interface_kn

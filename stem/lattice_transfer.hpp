@@ -18,6 +18,8 @@ struct LatticeTransfer {
   // carry_to_lattice_moduli only: the reference's moduli and the fine lattice's after the match (Pa)
   double E_L = 0, E_T = 0, G_LT = 0, fine_E_L = 0, fine_E_T = 0, fine_G_LT = 0;
   double shear_stiffness_factor = 1, across_ratio_factor = 1;  // on the given k_s and across ratios
+  // on the given tau_max and the across-grain sigma_max (strength_factor: on sigma_max along it)
+  double shear_strength_factor = 1, across_strength_factor = 1;
 };
 
 // `reference_materials`: the material the reference lattice is built of (the xylem's alone for
@@ -29,8 +31,10 @@ LatticeTransfer carry_to_lattice(const BondSpec& given, const MaterialSpec& refe
 // (stem/lattice_moduli.hpp), not E_L alone: a cut loads its band across the grain and in shear,
 // and the band's polar lattice, with its diagonal bonds, is 1.5 times stiffer there than the
 // O-grid at equal E_L. Newton's method on three factors: on k_n and k_s along the grain and on
-// both across-grain stiffness ratios. Strengths then by the rule above. Throws sim::UserError if
-// it does not converge.
+// both across-grain stiffness ratios. Strengths then so that the most loaded bond breaks at the
+// reference's macroscopic stress (affine levers): sigma_max along the grain under an axial
+// strain (the rule above, to round-off), tau_max under an LT shear, sigma_max across the grain
+// under a transverse strain. Throws sim::UserError if it does not converge.
 LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpec& reference_materials,
                                         const Packing& fine, double x_lo, double x_hi, double section_area);
 
