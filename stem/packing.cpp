@@ -77,6 +77,9 @@ Packing pack_cylinder(const CylinderSpec& spec) {
       const double a = -0.5 * spec.length + L * p.layer_thickness, b = a + p.layer_thickness;
       if (b > lo && a < hi) { band_first = std::min(band_first, L); band_last = L; }
     }
+    if (band_first < 1 || band_last > p.layers - 2)
+      throw UserError("the refined band (x " + std::to_string(lo * 1e3) + " to " + std::to_string(hi * 1e3) +
+                      " mm) must leave at least one coarse layer of the stem at each end");
     p.band_lo = -0.5 * spec.length + band_first * p.layer_thickness;
     p.band_hi = -0.5 * spec.length + (band_last + 1) * p.layer_thickness;
     p.band_pitch = R / (band.rings + 0.5);

@@ -118,11 +118,11 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   struct Factors { double kn = 1, ks = 1, strength = 1; };
   // the band's join zone: the joins and every bond of the band's first and last layer stay
   // elastic (the two lattices meet there, and the meeting concentrates stress that the stem does
-  // not have: docs/stem.md, "The refined band")
+  // not have: docs/parameters.md, "The join zone never breaks")
   auto in_join_zone = [&](int a) {
     return p.sites[a].band && (p.sites[a].layer == 0 || p.sites[a].layer == p.band_layers - 1);
   };
-  constexpr double unbreakable = 1e300;
+  constexpr double unbreakable = 1e12;  // x the band's strengths: never reached, and finite in run.h5
   auto values_for = [&](int a, int b) -> std::pair<const BondSpec*, Factors> {
     if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
     if (p.sites[a].band && p.sites[b].band)

@@ -107,7 +107,7 @@ TEST_CASE("Every sphere of a banded stem is bonded, and its bonds are the pairs 
   }
 }
 
-TEST_CASE("The joined stem stores the uniform stem's affine energy in axial strain, and within 20 % in LT shear and across", "[band]") {
+TEST_CASE("The joined stem keeps the affine energy of the uniform one in axial strain, and within 20 percent in shear and across", "[band]") {
   const stem::CylinderSpec g = banded_stem();
   const auto setup = reduced_bending();
   stem::CylinderSpec u = g;
