@@ -51,6 +51,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
   const stem::SpecimenInfo specimen = stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
+  if (hooks.on_note && !specimen.band.empty()) hooks.on_note(specimen.band);
   // the clamp: every sphere of the stubble end, riding with the carriage
   sim::Clamp clamp;
   clamp.name = "fixture";
@@ -142,7 +143,6 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.substeps = coupling.substeps();
   res.dem_dt = s.dt;
   res.particles = s.model.size();
-  res.band = specimen.band;
   res.clamped = static_cast<int>(clamp.particles.size());
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());
   const double max_travel = S.max_travel > 0 ? S.max_travel : S.geometry.diameter + S.approach_gap + 2e-3;

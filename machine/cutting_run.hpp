@@ -85,7 +85,6 @@ struct CuttingResult {
   long initial_bonds = 0, broken_bonds = 0;
   int particles = 0;
   int clamped = 0;  // spheres the clamp holds
-  std::string band;  // the refined band and its bond values ("" = none)
   double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2
   int particles_inside_cutter = 0;  // at the end: sphere centres inside the cutter's solid (should be 0)
   bool interrupted = false;
@@ -100,6 +99,7 @@ std::vector<double> cutting_curve_row(const CuttingSample& c);
 
 struct CuttingHooks {
   std::function<void(const CuttingSample&)> on_sample;  // at each record (progress lines)
+  std::function<void(const std::string&)> on_note;      // once the stem is built: its refined band, if any
   sim::H5Output* out = nullptr;                         // curve, bond breaks, snapshots
   const std::atomic<bool>* interrupt = nullptr;         // stops the run at the next Bullet step
 };

@@ -121,6 +121,7 @@ LabResult run_lab(const LabSetup& setup, const RunOptions& opt) {
     if (res.specimen.affine_axial_modulus > 0)
       m << "; lattice axial modulus (affine estimate) " << res.specimen.affine_axial_modulus << " Pa";
     log(m.str());
+    if (!res.specimen.band.empty()) log(res.specimen.band);
     log(describe_census(bond_census(s)));
     if (s.held_bond_count() > 0)
       log(std::to_string(s.held_bond_count()) + " bonds held rigidly within a grip: passed by each step (their motion is zero)");

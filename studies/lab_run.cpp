@@ -139,6 +139,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   hooks.out = &h5;
   hooks.interrupt = &g_interrupt;
   double next_print = 0;
+  hooks.on_note = [&](const std::string& note) { std::printf("[%s] %s\n", name.c_str(), note.c_str()); };
   hooks.on_sample = [&](const machine::CuttingSample& c) {
     if (c.time < next_print) return;
     next_print = c.time + 1e-3;
@@ -176,7 +177,6 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
                 "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
                 name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
                 f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
-  if (!r.band.empty()) std::printf("[%s] %s\n", name.c_str(), r.band.c_str());
   std::printf("[%s] the clamp holds %d spheres (%s%s, %s)\n", name.c_str(), r.clamped,
               setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
               setup.top_clamp_length > 0 ? (" and of the free end's last " + sim::fmt("%.3g", setup.top_clamp_length * 1e3) + " mm").c_str() : "",
