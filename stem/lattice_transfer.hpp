@@ -46,7 +46,7 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
 // band's first and last layer never break (the join zone: build_specimen).
 struct BandBonds {
   LatticeTransfer band;
-  double interface_kn = 1, interface_ks = 1;
+  double interface_kn = 1, interface_ks = 1;  // equal: a second factor to balance the LT shear too comes out negative
   double shear_energy_ratio = 1;  // the joined stem's affine LT shear energy / the uniform stem's
   double band_layer_pitch = 0;  // h, m
   int interface_bonds = 0;
