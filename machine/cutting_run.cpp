@@ -37,8 +37,7 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   return p;
 }
 
-
-CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
+void check_cutting_setup(const CuttingSetup& S) {
   if (!S.cutter_mesh) throw sim::UserError("cutting run: no cutter mesh");
   if (!(S.bond.kn > 0) || !(S.bond.ks > 0) || !(S.bond.sigma_max > 0) || !(S.bond.tau_max > 0) || !(S.bond.disk > 0))
     throw sim::UserError("cutting run: the bond parameters (k_n, k_s, sigma_max, tau_max, disk) must all be > 0");
@@ -47,6 +46,34 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     throw sim::UserError("cutting run: the clamp (clamp_length) must end below the cut plane (cut_position)");
   if (!(S.top_clamp_length >= 0 && S.top_clamp_length < 0.5 * L - S.cut_position))
     throw sim::UserError("cutting run: the top clamp (top_clamp_length) must end above the cut plane (cut_position)");
+  double half_thickness = 0;
+  for (const auto& v : S.cutter_mesh->vertices()) half_thickness = std::max(half_thickness, std::abs(v.z()));
+  const double blade_reach = half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt));
+  // the jaws must stop short of the blade's stubble-side face: the lever between them is > 0
+  const double jaws_end = -0.5 * L + S.clamp_length;
+  if (!(jaws_end < S.cut_position - blade_reach))
+    throw sim::UserError("cutting run: the clamp's jaws (to x " + sim::fmt("%.4g", jaws_end * 1e3) +
+                         " mm) reach the blade's path (from x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
+                         " mm): the lever from the jaws to the blade must be positive (cutting.clamp_length, "
+                         "cutting.cut_position)");
+  // a refined band must hold the blade's path through the stem (its faces, tilt included), two of
+  // its layers clear of each end: the join zone there never breaks (stem/specimen.cpp)
+  const stem::BandSpec& band = S.geometry.band;
+  if (band.present()) {
+    const stem::Packing packing = stem::pack_cylinder(S.geometry);
+    const double lo = packing.band_lo + 2 * packing.band_layer_pitch, hi = packing.band_hi - 2 * packing.band_layer_pitch;
+    if (!(lo <= S.cut_position - blade_reach && hi >= S.cut_position + blade_reach))
+      throw sim::UserError("cutting run: the refined band's breakable part (x " + sim::fmt("%.4g", lo * 1e3) + " to " +
+                           sim::fmt("%.4g", hi * 1e3) + " mm, two band layers inside its ends) must hold the blade's "
+                           "path through the stem (x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
+                           " to " + sim::fmt("%.4g", (S.cut_position + blade_reach) * 1e3) +
+                           " mm): widen stem.band_width");
+  }
+}
+
+CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
+  check_cutting_setup(S);
+  const double L = S.geometry.length, r_s = 0.5 * S.geometry.diameter;
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
@@ -82,27 +109,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     R = std::max(R, std::hypot(v.x(), v.y()));
     half_thickness = std::max(half_thickness, std::abs(v.z()));
   }
-  // the refined band must hold the blade's path through the stem (its faces, tilt included)
   const double blade_reach = half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt));
-  // the jaws must stop short of the blade's stubble-side face: the lever between them is > 0
-  const double jaws_end = -0.5 * L + S.clamp_length;
-  if (!(jaws_end < S.cut_position - blade_reach))
-    throw sim::UserError("cutting run: the clamp's jaws (to x " + sim::fmt("%.4g", jaws_end * 1e3) +
-                         " mm) reach the blade's path (from x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
-                         " mm): the lever from the jaws to the blade must be positive (cutting.clamp_length, "
-                         "cutting.cut_position)");
-  const stem::BandSpec& band = S.geometry.band;
-  // (two of its layers clear of each end: the join zone there never breaks, stem/specimen.cpp)
-  if (band.present()) {
-    const stem::Packing packing = stem::pack_cylinder(S.geometry);
-    const double lo = packing.band_lo + 2 * packing.band_layer_pitch, hi = packing.band_hi - 2 * packing.band_layer_pitch;
-    if (!(lo <= S.cut_position - blade_reach && hi >= S.cut_position + blade_reach))
-      throw sim::UserError("cutting run: the refined band's breakable part (x " + sim::fmt("%.4g", lo * 1e3) + " to " +
-                           sim::fmt("%.4g", hi * 1e3) + " mm, two band layers inside its ends) must hold the blade's "
-                           "path through the stem (x " + sim::fmt("%.4g", (S.cut_position - blade_reach) * 1e3) +
-                           " to " + sim::fmt("%.4g", (S.cut_position + blade_reach) * 1e3) +
-                           " mm): widen stem.band_width");
-  }
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;
@@ -243,7 +250,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   // the faces, measured where the pieces started: in columns of the band's spheres where it has
   // one (the face lies in it), else of the stem's mean sphere
   double face_cell = 0;
-  if (band.present())
+  if (S.geometry.band.present())
     for (int p = 0; p < s.model.size(); ++p)
       face_cell = face_cell > 0 ? std::min(face_cell, 2 * s.model.radius[p]) : 2 * s.model.radius[p];
   const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,

@@ -104,6 +104,12 @@ struct CuttingHooks {
   const std::atomic<bool>* interrupt = nullptr;         // stops the run at the next Bullet step
 };
 
+// The set-up's geometry against the blade: bond values given, the clamps clear of the cut plane,
+// the jaws short of the blade's path (a lever > 0), a refined band holding that path two band
+// layers inside its ends. Throws sim::UserError; run_cutting calls it first, and a caller may
+// call it before opening any output.
+void check_cutting_setup(const CuttingSetup& S);
+
 CuttingResult run_cutting(const CuttingSetup& setup, const CuttingHooks& hooks = {});
 
 }  // namespace machine

@@ -123,6 +123,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   reader.check_all_used();
   if (a.rate_check) throw sim::UserError(a.file + ": --rate-check is for the lab tests, not for a cutting run");
   if (a.threads > 0) setup.solver.threads = a.threads;
+  machine::check_cutting_setup(setup);  // before any output exists
   const std::string dir = a.out.empty() ? "out/" + name : a.out;
   std::filesystem::create_directories(dir);
   const auto t0 = std::chrono::steady_clock::now();
