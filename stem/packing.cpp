@@ -95,7 +95,7 @@ Packing pack_cylinder(const CylinderSpec& spec) {
   // the band's tissues follow the coarse rings: the pith inside the central cell's radius, the
   // phloem from the outermost ring's inner edge on
   const double pith_edge = p.ring_outer.front();
-  const double phloem_edge = p.ring_outer[p.ring_outer.size() - 2];
+  const double phloem_edge = p.ring_outer.size() >= 2 ? p.ring_outer[p.ring_outer.size() - 2] : 1e300;  // no ring: no phloem
   auto add_band = [&]() {
     add_polar_layers(p, p.band_lo, p.band_layers, p.band_layer_pitch, p.band_pitch, band.rings, p.band_radius,
                      pith_edge, phloem_edge, true);
