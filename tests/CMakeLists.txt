@@ -10,7 +10,7 @@ target_link_libraries(stemcut_tests PRIVATE stemcut_studies stemcut_scenario ste
 # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing empty
 # (a ';' in a test case's name splits it into two such entries: keep ';' out of the names).
 catch_discover_tests(stemcut_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests)
-# The hidden coupled cutting tests (tests/test_cutting.cpp), some 20 s: label `slow`.
+# The hidden coupled cutting tests (tests/test_cutting.cpp), some 2 min on one core: label `slow`.
 add_test(NAME slow.cutting_thin_wood_stem COMMAND stemcut_tests "[cutting]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slow.cutting_thin_wood_stem PROPERTIES LABELS slow)
 # The study's bending test through a refined band against the uniform stem (tests/test_refined_band.cpp), some 4 min.

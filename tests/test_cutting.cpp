@@ -65,3 +65,19 @@ TEST_CASE("The thin wood stem parts at the blade, not at the clamp", "[.][machin
   CHECK(std::abs(r.free_face.mean_height) < 2e-3);
   CHECK(r.stubble_face.damage_max < 3e-3);
 }
+
+// The same stem with a refined band at the blade (docs/stem.md, "The refined band"): it parts
+// there, the faces within 2 mm of the cut plane and no damage deeper than 3 mm.
+TEST_CASE("The thin wood stem with a refined band parts at the blade", "[.][machine][cutting]") {
+  machine::CuttingSetup c = thin_wood_stem();
+  c.geometry.band.width = 6e-3;
+  c.geometry.band.centre = 0;
+  c.geometry.band.rings = 4;
+  const machine::CuttingResult r = machine::run_cutting(c);
+  INFO("stubble face: height " << r.stubble_face.mean_height * 1e3 << " mm, damage max " << r.stubble_face.damage_max * 1e3
+       << " mm; free face: height " << r.free_face.mean_height * 1e3 << " mm; broken " << r.broken_bonds);
+  CHECK(r.separation_time > 0);
+  CHECK(std::abs(r.stubble_face.mean_height) < 2e-3);
+  CHECK(std::abs(r.free_face.mean_height) < 2e-3);
+  CHECK(r.stubble_face.damage_max < 3e-3);
+}
