@@ -1,4 +1,4 @@
-// (Hidden from the unit tests' default run, [.]: coupled runs of some 10 s each; ctest runs them
+// (Hidden from the unit tests' default run, [.]: coupled runs of 10 s to 2 min each; ctest runs them
 // as slow.cutting_thin_wood_stem, label `slow`: `ctest -L slow`, or `-LE slow` to leave them out.)
 // A short coupled cutting run on a thin stem of the wood set: the cutter, driven through the
 // belt and spinning at 600 rpm, meets the stem as the carriage feeds it: bonds break, the
