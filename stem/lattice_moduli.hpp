@@ -17,6 +17,10 @@ struct LatticeModuli {
   double E_L = 0, E_T = 0, G_LT = 0;  // Pa
 };
 
+// A unit strain: eps_aa = 1 (a == c), or an engineering shear gamma_ac = 2 eps_ac = 1.
+Eigen::Matrix3d unit_strain(int a, int c);
+// One bond's share of 2 W V: A L^2 [k_n (n.eps.n)^2 + k_s |eps n - (n.eps.n) n|^2] (N m per eps^2).
+double affine_bond_energy(const sim::BondModel& b, const sim::ParticleState& s, int k, const Eigen::Matrix3d& eps);
 // W for the given strain over the bonds with both ends in x_lo <= x <= x_hi; V = section x span.
 double affine_energy_density(const sim::BondModel& b, const sim::ParticleState& s, const Eigen::Matrix3d& eps,
                              double x_lo, double x_hi, double section_area);

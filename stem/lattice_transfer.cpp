@@ -10,38 +10,6 @@ namespace stem {
 
 namespace {
 
-// A bond's affine strain energy under the uniform strain eps, per unit eps^2, x 2 (N m):
-// A L^2 [k_n (n.eps.n)^2 + k_s |eps n - (n.eps.n) n|^2] (stem/lattice_moduli.hpp), with the
-// bond's k_n, k_s scaled by fn, fs.
-double affine_term(const sim::BondModel& b, const sim::ParticleState& s, int k, const Eigen::Matrix3d& eps,
-                   double fn = 1, double fs = 1) {
-  const sim::Vec3 d = s.x[b.j[k]] - s.x[b.i[k]];
-  const double L2 = d.squaredNorm();
-  const Eigen::Vector3d n = d / std::sqrt(L2);
-  const Eigen::Vector3d en = eps * n;
-  const double stretch = n.dot(en);
-  return b.area[k] * L2 * (fn * b.kn[k] * stretch * stretch + fs * b.ks[k] * (en - stretch * n).squaredNorm());
-}
-
-Eigen::Matrix3d axial_strain() {
-  Eigen::Matrix3d e = Eigen::Matrix3d::Zero();
-  e(0, 0) = 1;
-  return e;
-}
-
-Eigen::Matrix3d shear_strain_LT() {  // engineering shear gamma_xy = 1
-  Eigen::Matrix3d e = Eigen::Matrix3d::Zero();
-  e(0, 1) = e(1, 0) = 0.5;
-  return e;
-}
-
-MaterialSpec xylem_only(const MaterialSpec& m) {
-  MaterialSpec x = m;
-  x.tissues = TissueSet{};
-  x.tissues.xylem = m.tissues.xylem;
-  return x;
-}
-
 // The most loaded bond's affine stress per unit macroscopic stress, for the three loads that
 // set the wood set's strengths (docs/parameters.md, "The wood set"): a fibre bond's normal
 // stress k_n L (n.eps.n) under an axial strain, its shear stress k_s L |eps n - (n.eps.n) n| under
@@ -54,9 +22,7 @@ struct BondLevers {
 BondLevers bond_levers(const sim::BondModel& b, const sim::ParticleState& s, double x_lo, double x_hi,
                        double section_area) {
   const LatticeModuli m = affine_moduli(b, s, x_lo, x_hi, section_area);
-  Eigen::Matrix3d transverse = Eigen::Matrix3d::Zero();
-  transverse(1, 1) = 1;
-  const Eigen::Matrix3d axial = axial_strain(), shear = shear_strain_LT();
+  const Eigen::Matrix3d axial = unit_strain(0, 0), shear = unit_strain(0, 1), transverse = unit_strain(1, 1);
   BondLevers r;
   for (int k = 0; k < b.size(); ++k) {
     const sim::Vec3 &xi = s.x[b.i[k]], &xj = s.x[b.j[k]];
@@ -78,6 +44,13 @@ BondLevers bond_levers(const sim::BondModel& b, const sim::ParticleState& s, dou
 
 }  // namespace
 
+MaterialSpec xylem_only(const MaterialSpec& m) {
+  MaterialSpec x = m;
+  x.tissues = TissueSet{};
+  x.tissues.xylem = m.tissues.xylem;
+  return x;
+}
+
 LatticeTransfer carry_to_lattice(const BondSpec& given, const MaterialSpec& reference_materials,
                                  const Packing& fine, double x_lo, double x_hi, double section_area) {
   LatticeTransfer t;
@@ -95,10 +68,10 @@ LatticeTransfer carry_to_lattice(const BondSpec& given, const MaterialSpec& refe
   build_specimen(s_fine, fine, 1.0, 0.0, reference_materials, trial);
   t.modulus_fine = affine_axial_modulus_in(s_fine.bond_model, s_fine.state, x_lo, x_hi, section_area);
   if (!(t.modulus_fine > 0)) throw sim::UserError("the finer lattice's slab holds no bond to carry the values over");
-  t.stiffness_factor = t.modulus_reference / t.modulus_fine;
+  const double match = t.modulus_reference / t.modulus_fine;
   t.bond = trial;
-  t.bond.kn *= t.stiffness_factor;
-  t.bond.ks *= t.stiffness_factor;
+  t.bond.kn *= match;
+  t.bond.ks *= match;
   t.strength_factor = (t.bond.kn * fine.layer_thickness) / t.reference_kL;
   t.bond.sigma_max *= t.strength_factor;
   t.bond.tau_max *= t.strength_factor;
@@ -154,7 +127,7 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
   t.bond = with(u);
   // the strengths: each scaled so that the band's most loaded bond breaks at the reference's
   // macroscopic stress for the load that sets it (bond_levers; the virtual lattice test of both
-  // lattices agrees within 8 %: docs/parameters.md, "The refined band")
+  // lattices agrees within 9 %: docs/parameters.md, "The refined band")
   sim::Simulation s_band;
   build_specimen(s_band, fine, 1.0, 0.0, reference_materials, t.bond);
   const BondLevers lr = bond_levers(s_ref.bond_model, s_ref.state, lo - 1e-12, hi + 1e-12, ref_area);
@@ -208,15 +181,15 @@ BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const Bon
   CylinderSpec uniform = geo;
   uniform.band = BandSpec{};
   build_cylinder_specimen(s_uniform, uniform, mat, given);
-  const Eigen::Matrix3d strains[2] = {axial_strain(), shear_strain_LT()};
+  const Eigen::Matrix3d strains[2] = {unit_strain(0, 0), unit_strain(0, 1)};
   double sum_uniform[2] = {0, 0}, sum_rest[2] = {0, 0}, sum_joins[2] = {0, 0};
   const auto& bm = s_joined.bond_model;
   for (int e = 0; e < 2; ++e) {
     for (int k = 0; k < s_uniform.bond_model.size(); ++k)
-      sum_uniform[e] += affine_term(s_uniform.bond_model, s_uniform.state, k, strains[e]);
+      sum_uniform[e] += affine_bond_energy(s_uniform.bond_model, s_uniform.state, k, strains[e]);
     for (int k = 0; k < bm.size(); ++k) {
       const bool joins = joined.sites[bm.i[k]].band != joined.sites[bm.j[k]].band;
-      (joins ? sum_joins : sum_rest)[e] += affine_term(bm, s_joined.state, k, strains[e]);
+      (joins ? sum_joins : sum_rest)[e] += affine_bond_energy(bm, s_joined.state, k, strains[e]);
       if (joins && e == 0) ++b.interface_bonds;
     }
   }
@@ -227,7 +200,7 @@ BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const Bon
   if (!(f > 0))
     throw sim::UserError("the refined band's own bonds are already stiffer than the stem they replace (interface "
                          "factor " + std::to_string(f) + "): widen the band");
-  b.interface_kn = b.interface_ks = f;
+  b.interface_factor = f;
   b.shear_energy_ratio = (sum_rest[1] + f * sum_joins[1]) / sum_uniform[1];
   return b;
 }
@@ -243,7 +216,7 @@ std::string describe_band(const Packing& p, const BandBonds& b) {
     << b.band.shear_strength_factor << ", across tension x " << b.band.across_strength_factor << " of the given values"
     << "; its affine moduli E_L " << b.band.fine_E_L / 1e9 << ", E_T " << b.band.fine_E_T / 1e9 << ", G_LT "
     << b.band.fine_G_LT / 1e9 << " GPa (the stem's lattice: " << b.band.E_L / 1e9 << ", " << b.band.E_T / 1e9 << ", "
-    << b.band.G_LT / 1e9 << "); " << b.interface_bonds << " bonds join it to the stem at x " << b.interface_kn
+    << b.band.G_LT / 1e9 << "); " << b.interface_bonds << " bonds join it to the stem at x " << b.interface_factor
     << " of the band's stiffness (the joined stem's affine axial stiffness = the uniform stem's; its LT shear "
     << "stiffness x " << b.shear_energy_ratio << ")";
   return o.str();

@@ -22,6 +22,9 @@ struct LatticeTransfer {
   double shear_strength_factor = 1, across_strength_factor = 1;
 };
 
+// The materials with the xylem alone (no phloem, no pith factors): the reference lattice's.
+MaterialSpec xylem_only(const MaterialSpec& m);
+
 // `reference_materials`: the material the reference lattice is built of (the xylem's alone for
 // a machined dog-bone). Throws sim::UserError if the slab holds no bond.
 LatticeTransfer carry_to_lattice(const BondSpec& given, const MaterialSpec& reference_materials,
@@ -40,13 +43,13 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
 
 // The bond values of a stem with a refined band (CylinderSpec::band): the band's bonds carried
 // by carry_to_lattice_moduli from the xylem's reference lattice; the bonds that join the band to
-// the coarse stem take the band's values x `interface_kn` on k_n and k_s, fixed so that the
+// the coarse stem take the band's values x `interface_factor` on k_n and k_s, fixed so that the
 // joined stem stores the uniform stem's affine strain energy under an axial strain (the sums
 // over all bonds of the energy density of lattice_moduli.hpp). The joins and the bonds of the
 // band's first and last layer never break (the join zone: build_specimen).
 struct BandBonds {
   LatticeTransfer band;
-  double interface_kn = 1, interface_ks = 1;  // equal: a second factor to balance the LT shear too comes out negative
+  double interface_factor = 1;  // on both k_n and k_s: a second factor to balance the LT shear too comes out negative
   double shear_energy_ratio = 1;  // the joined stem's affine LT shear energy / the uniform stem's
   double band_layer_pitch = 0;  // h, m
   int interface_bonds = 0;

@@ -127,7 +127,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
     if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
     if (p.sites[a].band && p.sites[b].band)
       return {&band->band.bond, {1, 1, in_join_zone(a) || in_join_zone(b) ? unbreakable : 1.0}};
-    return {&band->band.bond, {band->interface_kn, band->interface_ks, unbreakable}};
+    return {&band->band.bond, {band->interface_factor, band->interface_factor, unbreakable}};
   };
   info.bonds = sim::create_bonds(
       s.bond_model, s.model, s.state, bond.contact_radius_factor, [&](int a, int b) {

@@ -18,9 +18,7 @@ namespace {
 // dog-bone is machined out of the wood (no bark, no pith), so its neck must carry the xylem's
 // modulus, not the layered stem's.
 LatticeTransfer transfer_to_dogbone(const LabSetup& setup, const Packing& p) {
-  MaterialSpec xylem = setup.materials;
-  xylem.tissues = TissueSet{};
-  xylem.tissues.xylem = setup.materials.tissues.xylem;
+  const MaterialSpec xylem = xylem_only(setup.materials);
   const double h = p.layer_thickness, neck = setup.dogbone.neck_length;
   const double rn = 0.5 * setup.dogbone.neck_diameter;
   try {

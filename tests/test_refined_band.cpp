@@ -130,13 +130,30 @@ TEST_CASE("The joined stem keeps the affine energy of the uniform one in axial s
   CHECK(energy(sj, shear) / energy(su, shear) == Approx(bb.shear_energy_ratio).epsilon(1e-9));
   CHECK(energy(sj, shear) == Approx(energy(su, shear)).epsilon(0.20));
   CHECK(energy(sj, across) == Approx(energy(su, across)).epsilon(0.20));
-  // the band's own lattice has the stem lattice's three affine moduli
+  // the band's own lattice, built here with the band's values, has the O-grid's three affine
+  // moduli (both lattices of the xylem alone, as the transfer takes them)
   const stem::BandBonds b = stem::band_bonds(g, setup.materials, setup.bond);
-  CHECK(b.band.fine_E_L == Approx(b.band.E_L).epsilon(1e-6));
-  CHECK(b.band.fine_E_T == Approx(b.band.E_T).epsilon(1e-6));
-  CHECK(b.band.fine_G_LT == Approx(b.band.G_LT).epsilon(1e-6));
-  CHECK(b.interface_kn > 0);
-  CHECK(b.interface_ks > 0);
+  const stem::MaterialSpec xylem = stem::xylem_only(setup.materials);
+  const stem::Packing p = stem::pack_cylinder(g);
+  stem::Packing lattice;
+  const int layers = 10;
+  const double h = p.band_layer_pitch, area = sim::kPi * 9e-6;
+  stem::add_polar_layers(lattice, 0, layers, h, p.band_pitch, g.band.rings, p.band_radius, -1, 1e300, false);
+  sim::Simulation sb, so;
+  stem::build_specimen(sb, lattice, 1.0, 0.0, xylem, b.band.bond);
+  const auto band = stem::affine_moduli(sb.bond_model, sb.state, 0.5 * h - 1e-12, (layers - 0.5) * h + 1e-12, area);
+  stem::CylinderSpec o;
+  o.length = 20 * o.layer_pitch;
+  stem::build_cylinder_specimen(so, o, xylem, setup.bond);
+  const double half = 0.5 * (o.length - o.length / 20);  // the end layers' centres
+  const auto grid = stem::affine_moduli(so.bond_model, so.state, -half - 1e-12, half + 1e-12, area);
+  // E_L to round-off; E_T and G_LT within 2 %: the affine slab counts its end layers' in-layer
+  // bonds over (layers - 1) gaps, so a 10-layer piece reads E_T 0.9 % above the 12-layer piece
+  // the transfer matched on (a per-layer difference of two slabs would remove the bias)
+  CHECK(band.E_L == Approx(grid.E_L).epsilon(1e-6));
+  CHECK(band.E_T == Approx(grid.E_T).epsilon(0.02));
+  CHECK(band.G_LT == Approx(grid.G_LT).epsilon(0.02));
+  CHECK(b.interface_factor > 0);
 }
 
 TEST_CASE("A bending run through a refined band between support and indenter has the uniform stem's slope within 3 %",
