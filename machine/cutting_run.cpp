@@ -191,9 +191,13 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     }
   };
   std::vector<int> broken;  // bond indices, in order
+  const sim::Vec3 blade_point(S.cut_position, 0, 0);  // on the blade's mid-plane (normal: the cutter's axis)
   const std::function<void()> record_breaks = [&] {
     if (s.new_breaks.empty()) return;
-    for (const auto& e : s.new_breaks) broken.push_back(e.bond);
+    for (const auto& e : s.new_breaks) {
+      broken.push_back(e.bond);
+      if (std::abs((e.midpoint - blade_point).dot(b.cutter_axis)) <= half_thickness + kAtBladeMargin) ++res.breaks_at_blade;
+    }
     if (out) out->append_breaks(s.new_breaks);
   };
   long breaks_seen = 0;

@@ -83,6 +83,9 @@ struct CuttingResult {
   double dem_dt = 0;          // s
   long dem_steps = 0, rebuilds = 0;  // DEM steps, neighbour-list builds
   long initial_bonds = 0, broken_bonds = 0;
+  // broken bonds whose midpoint, as it broke, lay within kAtBladeMargin of the blade's faces
+  // (|distance to the blade's mid-plane| <= half thickness + margin): "severed at the blade"
+  long breaks_at_blade = 0;
   int particles = 0;
   int clamped = 0;  // spheres the clamp holds
   double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2
@@ -91,6 +94,10 @@ struct CuttingResult {
   // the two faces of the cut (stem/section_quality.hpp), from the bonds and pieces at the end
   stem::FaceQuality stubble_face, free_face;
 };
+
+// The margin round the blade's faces within which a break counts as at the blade: a coarse
+// sphere's diameter (issue 14's criterion; scripts/cut_breaks.py and tests/check_output.py use it).
+constexpr double kAtBladeMargin = 1e-3;  // m
 
 // The curve's columns (CSV and HDF5), with their units.
 // The cut's curve (run.h5's curve and curve.csv): these columns, a row per record.

@@ -211,6 +211,8 @@ int compare(const BatchArgs& a) {
       {"peak_force", "peak cutting force, sensor (N)"}, {"peak_clamp_force", "peak stem-on-clamp force (N)"},
       {"mean_force", "mean clamp force in contact (N)"}, {"energy", "cutting energy, clamp force x travel (mJ)"},
       {"speed_drop", "cutter speed drop (rpm)"},           {"sharp_drops", "sharp drops"},
+      {"breaks_at_blade_fraction", "broken bonds within 1 mm of the blade's faces (%)"},
+      {"travel_at_separation", "travel at the free end's separation (mm; blank: not separated)"},
       {"stubble_mean_height", "stubble face height from the cut plane (mm)"},
       {"stubble_rq", "stubble Rq (mm)"},                  {"stubble_peak_to_valley", "stubble peak-to-valley (mm)"},
       {"stubble_damage_mean", "stubble damage depth, mean (mm)"}, {"stubble_damage_max", "stubble damage depth, max (mm)"},
@@ -225,7 +227,8 @@ int compare(const BatchArgs& a) {
     if (k == "sharp_drops") return c.sharp_drops;
     if (k == "speed_drop") return 600.0 - num(c, "min_cutter_speed");
     const double v = num(c, k);
-    if (k.find("torn") != std::string::npos) return 100 * v;
+    if (k.find("torn") != std::string::npos || k == "breaks_at_blade_fraction") return 100 * v;
+    if (k == "travel_at_separation") return v < 0 ? NAN : 1e3 * v;
     if (k.find("rq") != std::string::npos || k.find("peak_to_valley") != std::string::npos || k.find("damage") != std::string::npos ||
         k.find("height") != std::string::npos)
       return std::abs(v) < 1e-12 ? 0.0 : 1e3 * v;  // (a flat face's Rq is 0, not round-off)
@@ -266,10 +269,15 @@ int compare(const BatchArgs& a) {
     md << "| " << name << " |";
     for (const auto& l : order) {
       std::vector<double> v;
+      bool any = false;
       for (const Case* c : by_label[l])
-        if (complete(*c)) v.push_back(value(*c, k));
+        if (complete(*c)) {
+          any = true;
+          const double x = value(*c, k);
+          if (!std::isnan(x)) v.push_back(x);  // not separated, or a summary from before the quantity existed
+        }
       if (v.empty()) {
-        md << " failed |";
+        md << (any ? " - |" : " failed |");
         continue;
       }
       const scenario::Stats st = scenario::stats(v);

@@ -173,6 +173,9 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
               "Bullet step %.3g s; %ld DEM steps, %ld neighbour rebuilds; %.1f s wall\n",
               name.c_str(), r.particles, r.broken_bonds, r.initial_bonds, r.min_cutter_rpm, r.dem_dt, r.substeps,
               setup.bench.step, r.dem_steps, r.rebuilds, wall);
+  std::printf("[%s] at the blade: %ld of %ld broken bonds (%.1f %%) within %.3g mm of the blade's faces\n", name.c_str(),
+              r.breaks_at_blade, r.broken_bonds, r.broken_bonds ? 100.0 * r.breaks_at_blade / r.broken_bonds : 0.0,
+              machine::kAtBladeMargin * 1e3);
   for (const auto* f : {&r.stubble_face, &r.free_face})
     std::printf("[%s] %s face: %d columns, Rq %.3f mm, peak-to-valley %.3f mm, mean height %+.3f mm from the cut plane, "
                 "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
@@ -195,6 +198,8 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   sum.value("travel_at_peak", r.travel_at_peak, "m");
   sum.value("shear_stress", tau, "Pa");
   sum.count("broken_bonds", r.broken_bonds);
+  sum.count("breaks_at_blade", r.breaks_at_blade);
+  sum.value("breaks_at_blade_fraction", r.broken_bonds ? static_cast<double>(r.breaks_at_blade) / r.broken_bonds : NAN, "-");
   sum.value("min_cutter_speed", r.min_cutter_rpm, "rpm");
   sum.value("peak_clamp_force", r.peak_clamp_force, "N");
   sum.value("first_contact_time", r.first_contact_time, "s");

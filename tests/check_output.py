@@ -100,6 +100,11 @@ if cutting:
     # the stem is cut at the blade: most breaks within a particle diameter (1 mm) of its faces
     near = np.abs(b["x"] - f.attrs["cut_plane_x"]) <= f.attrs["cutter_half_thickness"] + 1e-3
     assert len(b) > 0 and near.mean() >= 0.8, f"only {near.sum()} of {len(b)} breaks at the blade"
+    # the run's own count of them (summary.csv) is the one this file's break table gives
+    rows = [r.split(",") for r in open(os.path.join(d, "summary.csv")).read().splitlines()]
+    summary = {r[0]: r[1] for r in rows[1:]}
+    assert int(summary["breaks_at_blade"]) == near.sum(), (summary["breaks_at_blade"], near.sum())
+    assert abs(float(summary["breaks_at_blade_fraction"]) - near.mean()) < 1e-5, (summary["breaks_at_blade_fraction"], near.mean())
     # the side of the cut plane: stubble (-1) below the blade, free end (+1) above, 0 within it
     rel = b["x"] - f.attrs["cut_plane_x"]
     h = f.attrs["cutter_half_thickness"]
