@@ -51,6 +51,9 @@ class ScenarioReader {
   // quoted string such as "0.05 ms"; a bare word is taken as a string). It replaces or adds
   // that key; the scenario text records it.
   void set(const std::string& assignment);
+  // Whether the two describe the same run: the same document once overlays and sets are applied
+  // (keys and values; the text and its comments may differ).
+  bool same_document(const ScenarioReader& o) const { return root_ == o.root_; }
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
 
  private:

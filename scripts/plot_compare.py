@@ -27,7 +27,7 @@ for group, name in (("edge", "force_overlay_edge.png"), ("radial_angle", "force_
         continue
     fig, ax = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
     for r in sel:
-        x, fs, fc = curve(r["case"])
+        x, fs, fc = curve(r["run"])  # the run folder (a case may be the run of an earlier one)
         lab = r["case"].split("_", 1)[1]
         ax[0].plot(x, fc, label=lab)
         ax[1].plot(x, fs, label=lab)

@@ -33,6 +33,7 @@ struct Case {
   std::vector<std::string> sets; // key=value
   std::string parameters_text;   // the parameter file laid over, as read (a changed file is run again)
   calibration::Job job;
+  std::string run_of;            // the case whose run this one is (the same scenario), or empty: its own
   std::map<std::string, std::string> summary;
   // from curve.csv
   double mean_force = 0, energy = 0;
@@ -165,12 +166,27 @@ int compare(const BatchArgs& a) {
     }
   }
   r.check_all_used();
+  // A case whose scenario, with everything laid over and set, is that of an earlier case is that
+  // case's run, not a second one (the radial sweep's 0 degrees and the bevel sweep's default mesh
+  // are the edge comparison's flat case): it is simulated once and counted once in the findings.
+  {
+    std::vector<std::pair<const Case*, scenario::ScenarioReader>> distinct;
+    for (auto& c : cases) {
+      scenario::ScenarioReader doc(base);
+      if (!parameters.empty()) doc.overlay_parameters(parameters);
+      for (const auto& kv : c.sets) doc.set(kv);
+      for (const auto& [earlier, d] : distinct)
+        if (d.same_document(doc)) { c.run_of = earlier->id; break; }
+      if (c.run_of.empty()) distinct.emplace_back(&c, std::move(doc));
+    }
+  }
   const std::string dir = a.out.empty() ? "out/compare" : a.out;
   fs::create_directories(dir);
   std::vector<calibration::Job> js;
   for (auto& c : cases) {
     c.job.id = c.id;
-    c.job.dir = dir + "/" + c.id;
+    c.job.dir = dir + "/" + (c.run_of.empty() ? c.id : c.run_of);
+    if (!c.run_of.empty()) continue;
     fs::create_directories(c.job.dir);
     c.job.argv = {self_exe(), "run", base, "--out", c.job.dir, "--threads", std::to_string(threads)};
     if (!parameters.empty()) {
@@ -183,7 +199,9 @@ int compare(const BatchArgs& a) {
     }
     js.push_back(c.job);
   }
-  std::printf("compare: %zu cutting runs of %s, %d at a time, %d thread(s) each\n", cases.size(), base.c_str(), jobs, threads);
+  const size_t shared = cases.size() - js.size();
+  std::printf("compare: %zu cases, %zu cutting runs of %s (%zu case(s) the run of an earlier one), %d at a time, %d thread(s) each\n",
+              cases.size(), js.size(), base.c_str(), shared, jobs, threads);
   std::fflush(stdout);
   auto done = [&](const calibration::Job& j) {
     for (const auto& c : cases)
@@ -193,7 +211,7 @@ int compare(const BatchArgs& a) {
   // the stamp goes in before the run, and an old summary goes out: a run finished with other
   // settings is redone, and one killed part way is never taken for done
   for (const auto& c : cases)
-    if (!case_done(c)) {
+    if (c.run_of.empty() && !case_done(c)) {
       fs::remove(c.job.dir + "/summary.csv");
       std::ofstream st(c.job.dir + "/case.txt");
       st << stamp_of(c);
@@ -212,7 +230,7 @@ int compare(const BatchArgs& a) {
       {"mean_force", "mean clamp force in contact (N)"}, {"energy", "cutting energy, clamp force x travel (mJ)"},
       {"speed_drop", "cutter speed drop (rpm)"},           {"sharp_drops", "sharp drops"},
       {"breaks_at_blade_fraction", "broken bonds within 1 mm of the blade's faces (%)"},
-      {"travel_at_separation", "travel at the free end's separation (mm; blank: not separated)"},
+      {"travel_at_separation", "travel at the free end's separation (mm; -: not separated)"},
       {"stubble_mean_height", "stubble face height from the cut plane (mm)"},
       {"stubble_rq", "stubble Rq (mm)"},                  {"stubble_peak_to_valley", "stubble peak-to-valley (mm)"},
       {"stubble_damage_mean", "stubble damage depth, mean (mm)"}, {"stubble_damage_max", "stubble damage depth, max (mm)"},
@@ -237,12 +255,12 @@ int compare(const BatchArgs& a) {
   std::ofstream csv(dir + "/compare.csv");
   csv << "case,group,angle_deg,status";
   for (const auto& [k, name] : cols) csv << "," << k;
-  csv << ",seed\n";
+  csv << ",run,seed\n";
   for (const auto& c : cases) {
     const bool ok = complete(c);
     csv << c.id << "," << c.group << "," << c.angle << "," << (ok ? "complete" : "failed: " + c.job.dir + "/job.log");
     for (const auto& [k, name] : cols) csv << "," << (ok ? sim::fmt("%.6g", value(c, k)) : "");
-    csv << "," << c.seed << "\n";
+    csv << "," << (c.run_of.empty() ? c.id : c.run_of) << "," << c.seed << "\n";
   }
   csv.close();
   // The table: one column per case, its repeats as mean +- sd (n).
@@ -253,8 +271,8 @@ int compare(const BatchArgs& a) {
     by_label[c.label].push_back(&c);
   }
   std::ostringstream md;
-  md << "# stemcut compare\n\nFile: " << a.file << "; base scenario: " << base << "; " << cases.size() << " runs ("
-     << failed << " failed)" << (repeats > 1 ? ", " + std::to_string(repeats) + " repeats of each case (bond.scatter_seed " +
+  md << "# stemcut compare\n\nFile: " << a.file << "; base scenario: " << base << "; " << cases.size() << " cases, "
+     << js.size() << " runs (" << failed << " case(s) failed)" << (repeats > 1 ? ", " + std::to_string(repeats) + " repeats of each case (bond.scatter_seed " +
                                                    std::to_string(base_seed) + " to " + std::to_string(base_seed + repeats - 1) +
                                                    "), shown as mean +- sd (n complete)"
                                              : std::string())
@@ -288,6 +306,11 @@ int compare(const BatchArgs& a) {
     md << "\n";
   }
 
+  std::string shared_runs;
+  for (const auto& c : cases)
+    if (!c.run_of.empty()) shared_runs += (shared_runs.empty() ? "" : ", ") + c.id + " is " + c.run_of;
+  if (!shared_runs.empty())
+    md << "\nThe same scenario, run once: " << shared_runs << " (compare.csv's `run` column).\n";
   // the study's findings, tested: each on every complete repeat of its cases
   md << "\n## Do the study's findings hold here?\n\n";
   // A face counts as cut at the blade when most of it lies within a sphere diameter of the
@@ -341,7 +364,7 @@ int compare(const BatchArgs& a) {
   }
   std::vector<int> drops;
   for (const auto& c : cases)
-    if (complete(c)) drops.push_back(c.sharp_drops);
+    if (complete(c) && c.run_of.empty()) drops.push_back(c.sharp_drops);
   const auto td = calibration::claim_every(drops, 2);
   md << "- Two sharp drops in the cutting force (hard xylem, then soft phloem): **" << verdict(td) << "**. " << td.why
      << ". The default stem's phloem has the xylem's bond values (no phloem data is published; [tissue.phloem] sets its "

@@ -1,6 +1,7 @@
 #!/bin/sh
 # stemcut compare on the reduced scenarios: the runs, the table, the findings and the plots;
-# rerun: nothing redone; a job list: the commands written, nothing run.
+# the radial sweep's 0 degrees shares the flat case's run (3 runs for 4 cases); rerun: nothing
+# redone; a job list: the commands written, nothing run.
 set -eu
 exe=$1; out=$2
 rm -rf "$out" "$out.jobs"
@@ -9,13 +10,17 @@ test "$(awk -F, 'NR > 1 && $4 == "complete"' "$out/compare.csv" | wc -l)" -eq 4 
 grep -q "Do the study's findings hold here" "$out/compare.md"
 grep -q "The flat side leaves a smoother stubble than the bevel" "$out/compare.md"
 grep -q "A smaller radial angle gives less damage" "$out/compare.md"
+# the radial sweep's 0 degrees is the flat case's scenario: one run, shared, named as such
+grep -q "The same scenario, run once: 03_radial_0deg is 01_flat_to_stubble" "$out/compare.md" || { cat "$out/compare.md"; exit 1; }
+test "$(awk -F, 'NR > 1 && $1 == "03_radial_0deg" {print $(NF-1)}' "$out/compare.csv")" = "01_flat_to_stubble" || { cat "$out/compare.csv"; exit 1; }
+test ! -e "$out/03_radial_0deg"
 for p in force_overlay_edge.png force_overlay_radial.png metrics_vs_angle.png; do test -s "$out/$p" || { echo "no $p"; exit 1; }; done
 "$exe" compare scenarios/tests/reduced/compare.toml --out "$out" > "$out.log2" 2>&1
-test "$(grep -c 'already done (resumed)' "$out.log2")" -eq 4 || { cat "$out.log2"; exit 1; }
+test "$(grep -c 'already done (resumed)' "$out.log2")" -eq 3 || { cat "$out.log2"; exit 1; }
 mkdir -p "$out.jobs"
 # --jobs on the command line overrides the file's compare.jobs (which must still be read, not refused as unknown)
 "$exe" compare scenarios/tests/reduced/compare.toml --out "$out.jobs" --jobs 1 --job-list "$out.jobs/jobs.txt" > "$out.log3" 2>&1 || { cat "$out.log3"; exit 1; }
-test "$(wc -l < "$out.jobs/jobs.txt")" -eq 4 || { cat "$out.log3"; cat "$out.jobs/jobs.txt"; exit 1; }
+test "$(wc -l < "$out.jobs/jobs.txt")" -eq 3 || { cat "$out.log3"; cat "$out.jobs/jobs.txt"; exit 1; }
 grep -q "cutting.radial_angle" "$out.jobs/jobs.txt"
 test ! -e "$out.jobs/01_flat_to_stubble/summary.csv"
-echo "compare ok: 4 runs, table, findings, plots; resumed; job list of 4"
+echo "compare ok: 4 cases in 3 runs, table, findings, plots; resumed; job list of 3"
