@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/format.hpp"
 #include "stem/grain.hpp"
 #include "stem/lattice_moduli.hpp"
 
@@ -201,6 +202,7 @@ BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const Bon
     throw sim::UserError("the refined band's own bonds are already stiffer than the stem they replace (interface "
                          "factor " + std::to_string(f) + "): widen the band");
   b.interface_factor = f;
+  b.toughness_factor = geo.band.match_fracture_energy ? geo.particle_radius / joined.band_radius : 1.0;
   b.shear_energy_ratio = (sum_rest[1] + f * sum_joins[1]) / sum_uniform[1];
   return b;
 }
@@ -218,7 +220,10 @@ std::string describe_band(const Packing& p, const BandBonds& b) {
     << b.band.fine_G_LT / 1e9 << " GPa (the stem's lattice: " << b.band.E_L / 1e9 << ", " << b.band.E_T / 1e9 << ", "
     << b.band.G_LT / 1e9 << "); " << b.interface_bonds << " bonds join it to the stem at x " << b.interface_factor
     << " of the band's stiffness (the joined stem's affine axial stiffness = the uniform stem's; its LT shear "
-    << "stiffness x " << b.shear_energy_ratio << ")";
+    << "stiffness x " << b.shear_energy_ratio << ")"
+    << (b.toughness_factor != 1 ? "; its bonds soften to " + sim::fmt("%.4g", b.toughness_factor) +
+                                      " x the given softening ratio (the coarse stem's fracture energy: the crack band rule)"
+                                : std::string("; its bonds break as the given ones do (stem.band_fracture_energy = \"brittle\")"));
   return o.str();
 }
 

@@ -50,6 +50,14 @@ LatticeTransfer carry_to_lattice_moduli(const BondSpec& given, const MaterialSpe
 struct BandBonds {
   LatticeTransfer band;
   double interface_factor = 1;  // on both k_n and k_s: a second factor to balance the LT shear too comes out negative
+  // On the softening ratio lambda of the band's own bonds (1: as given). A brittle lattice's
+  // toughness grows with its spheres, K_IC ~ sigma sqrt(R) (Potyondy & Cundall 2004, sec. 3.3),
+  // so G = K_IC^2 / E ~ sigma^2 R / E: at the levers' equal strength the band's spheres of radius
+  // r would make a crack r / R as cheap as in the coarse stem. A bond that softens linearly to zero
+  // at lambda x its strength absorbs lambda x a brittle one's energy, so lambda x R / r gives the
+  // band the coarse stem's fracture energy (Bazant & Oh's crack band rule, 1983: the softening
+  // scaled with the element size). BandSpec::match_fracture_energy = false leaves it at 1.
+  double toughness_factor = 1;
   double shear_energy_ratio = 1;  // the joined stem's affine LT shear energy / the uniform stem's
   double band_layer_pitch = 0;  // h, m
   int interface_bonds = 0;

@@ -21,6 +21,10 @@ struct BandSpec {
   double centre = 0;  // m, x of the band's middle
   int rings = 14;     // polar rings across the stem's radius (h = R / (rings + 0.5))
   double radius_fraction = 0.49;  // sphere radius / h, as the dog-bone's
+  // The band's bonds keep the coarse stem's fracture energy (the crack band rule: their softening
+  // ratio x the coarse sphere radius / the band's; stem/lattice_transfer.hpp), or, false, break as
+  // the given bonds do (brittle when those are): then a crack costs less energy in the band.
+  bool match_fracture_energy = true;
   bool present() const { return width > 0; }
 };
 

@@ -1,8 +1,12 @@
 #!/bin/sh
 # The reduced cut with the joint wood set and a refined band at the blade (issue 14): the stem is
-# severed at the blade. At least 90 % of the broken bonds lie within 1 mm of the blade's faces
-# (scripts/cut_breaks.py), none nearer the jaws than 1 mm above them (the jaws end at x = -15 mm),
-# and the free end separates.
+# severed at the blade, not at the jaws. At least 90 % of the broken bonds lie within 1 mm of the
+# blade's faces (scripts/cut_breaks.py), none nearer the jaws than 1 mm above them (the jaws end at
+# x = -15 mm), and the free end separates. What it does not show: that 90 % would hold unbounded.
+# This band's unbreakable join zone ends 0.9 mm below the blade's stubble face and stops the
+# damage there (100 % at the blade); a band reaching to 0.2 mm above the jaws gives 87 %, its
+# breaks down to x = -13.97 mm (docs/machine.md, "The refined band at the blade"). With the
+# blade's face 3 mm above the jaws no band here can leave the damage unbounded.
 set -eu
 exe="$1"; out="$2"
 rm -rf "$out" && mkdir -p "$out"

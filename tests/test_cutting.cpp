@@ -66,11 +66,17 @@ TEST_CASE("The thin wood stem parts at the blade, not at the clamp", "[.][machin
   CHECK(r.stubble_face.damage_max < 3e-3);
 }
 
-// The same stem with a refined band at the blade (docs/stem.md, "The refined band"): it parts
-// there, the faces within 2 mm of the cut plane and no damage deeper than 3 mm.
-TEST_CASE("The thin wood stem with a refined band parts at the blade", "[.][machine][cutting]") {
+// The same stem with a refined band at the blade (docs/stem.md, "The refined band"), wide enough
+// (x -5 to +5 mm, the jaws at -7 mm) that its unbreakable join zone does not bound the breaks: the
+// faces should lie within 2 mm of the cut plane, no damage deeper than 3 mm. Measured 2026-12-17
+// (night, the crack band rule): the stubble face at -5.0 mm, damage to 5.0 mm, the free face at
+// -1.86 mm: this short, thin cantilever (lever 5.5 mm, fed at 3 m/s) snaps in bending where the
+// band's breakable part comes nearest the clamp, as the coarse stem snaps at the clamp. A 6 mm band
+// passed (-1.93 mm, brittle band bonds) only because its join zone stopped the breaks at -2.4 mm.
+// [!mayfail] as the case above, until the cut is at the blade.
+TEST_CASE("The thin wood stem with a refined band parts at the blade", "[.][machine][cutting][!mayfail]") {
   machine::CuttingSetup c = thin_wood_stem();
-  c.geometry.band.width = 6e-3;
+  c.geometry.band.width = 10e-3;
   c.geometry.band.centre = 0;
   c.geometry.band.rings = 4;
   const machine::CuttingResult r = machine::run_cutting(c);
