@@ -1,7 +1,8 @@
 // The refined band across a stem (stem/packing.hpp BandSpec, stem/lattice_transfer.hpp): it
 // replaces whole coarse layers without gaps or overlaps, every sphere is bonded, its bonds are
 // the pairs a brute-force search finds, its lattice has the stem lattice's moduli, and the
-// joined stem keeps the uniform stem's affine axial stiffness. (A bending run through the band
+// joined stem keeps the uniform stem's affine axial stiffness, and the band's own bonds soften by
+// the crack band rule. (A bending run through the band
 // is a scenario run, docs/stem.md "The refined band": the full bending test, 2 min with a band.)
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -180,4 +181,32 @@ TEST_CASE("A bending run through a refined band between support and indenter has
   CHECK(rb.curve.peak_force == Approx(ru.curve.peak_force).epsilon(0.03));
   // a band that broke first would end the test early (docs/stem.md: before the join zone, it did)
   CHECK(rb.curve.disp_at_peak == Approx(ru.curve.disp_at_peak).epsilon(0.03));
+}
+
+TEST_CASE("The band's own bonds soften by the crack band rule, the coarse stem's and the joins' do not", "[band]") {
+  const stem::CylinderSpec g = banded_stem();
+  const stem::Packing p = stem::pack_cylinder(g);
+  const auto setup = reduced_bending();
+  const double coarse_radius = g.particle_radius, band_radius = p.band_radius;
+  for (const bool matched : {true, false}) {
+    stem::CylinderSpec gm = g;
+    gm.band.match_fracture_energy = matched;
+    sim::Simulation s;
+    stem::build_cylinder_specimen(s, gm, setup.materials, setup.bond);
+    const auto& bm = s.bond_model;
+    int softened = 0, band_inner = 0;
+    for (int k = 0; k < bm.size(); ++k) {
+      const auto &a = p.sites[bm.i[k]], &b = p.sites[bm.j[k]];
+      const bool inner = a.band && b.band;
+      band_inner += inner;
+      // lambda x R / r on the band's own bonds (the given lambda is 1: brittle)
+      const double expect = inner && matched ? coarse_radius / band_radius : 1.0;
+      if (bm.softening[k] == Approx(expect).epsilon(1e-12)) ++softened;
+      else FAIL_CHECK("bond " << k << " (band " << a.band << b.band << "): lambda " << bm.softening[k] << ", expected " << expect);
+    }
+    CHECK(softened == bm.size());
+    CHECK(band_inner > 0);
+    CHECK(bm.softens == matched);  // the softening path runs only where some bond softens
+  }
+  CHECK(coarse_radius / band_radius > 1.5);  // the rule has something to do on this band
 }
