@@ -63,7 +63,7 @@ void BondModel::build_csr(int n_particles) {
   std::vector<int> fill(csr_start.begin(), csr_start.end() - 1);
   for (int b = 0; b < size(); ++b) {
     csr_bond[fill[i[b]]++] = b;
-    csr_bond[fill[j[b]]++] = b;
+    csr_bond[fill[j[b]]++] = ~b;  // j's side: negative (the gather needs no load of j[b])
   }
 }
 

@@ -51,6 +51,7 @@ struct BondModel {
   std::vector<double> c_n, c_t, c_tw, c_b;
   void set_damping(double zeta, const ParticleModel& pm);
   // Per particle, the bonds it belongs to (CSR), for a race-free, deterministic force gather.
+  // csr_bond[q] = b where the particle is the bond's i, ~b (negative) where it is its j.
   std::vector<int> csr_start, csr_bond;
   void build_csr(int n_particles);
 };

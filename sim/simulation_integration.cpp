@@ -30,11 +30,13 @@ void gather_and_kick(const ParticleModel& model, const BondModel& bond_model, co
       else { f -= scratch.pair_force_j[k]; t += scratch.pair_torque_i[k]; }
     }
     if (bonded)
+      // A broken bond's outputs are zero (the kernel zeroes them as it breaks; a bond a grip
+      // holds never had any), so no test of intact[] is needed: one sequential stream, the side
+      // in the sign.
       for (int q = bond_model.csr_start[p]; q < bond_model.csr_start[p + 1]; ++q) {
-        const int k = bond_model.csr_bond[q];
-        if (!bonds.intact[k]) continue;
-        if (bond_model.j[k] == p) { f += bonds.force_j[k]; t += bonds.torque_j[k]; }
-        else { f -= bonds.force_j[k]; t += bonds.torque_i[k]; }
+        const int c = bond_model.csr_bond[q];
+        if (c < 0) { f += bonds.force_j[~c]; t += bonds.torque_j[~c]; }
+        else { f -= bonds.force_j[c]; t += bonds.torque_i[c]; }
       }
     if (kick && a > 0 && model.inv_mass[p] > 0) {  // (clamped particles: no damping)
       // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall
