@@ -313,12 +313,19 @@ int compare(const BatchArgs& a) {
     md << "\nThe same scenario, run once: " << shared_runs << " (compare.csv's `run` column).\n";
   // the study's findings, tested: each on every complete repeat of its cases
   md << "\n## Do the study's findings hold here?\n\n";
-  // A face counts as cut at the blade when most of it lies within a sphere diameter of the
-  // blade's face (torn < 50 %); otherwise the stem broke somewhere else (e.g. at the jaws), and
-  // comparing those faces would not test the edge.
-  auto at_blade = [&](const Case& c) { return value(c, "stubble_torn_fraction") < 50; };
+  // A run tests an edge when the stem was severed at the blade: most of its broken bonds lie
+  // within 1 mm of the blade's faces (summary.csv breaks_at_blade_fraction); otherwise it broke
+  // somewhere else (e.g. at the jaws), and comparing its faces would not test the edge. A run
+  // from before that count existed falls back on its stubble face: most of it within one column
+  // of the blade's face (torn < 50 %), a test that tightens with the column (a refined band's
+  // 0.46 mm columns call a face torn that the coarse stem's 1 mm ones would not).
+  auto at_blade = [&](const Case& c) {
+    const double f = value(c, "breaks_at_blade_fraction");
+    return std::isnan(f) ? value(c, "stubble_torn_fraction") < 50 : f > 50;
+  };
   auto where = [&](const Case& c) {
-    return c.id + " (stubble face " + sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
+    return c.id + " (" + sim::fmt("%.0f", value(c, "breaks_at_blade_fraction")) + " % of the breaks at the blade; stubble face " +
+           sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
            sim::fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)";
   };
   auto verdict = [](const calibration::FindingTest& t) { return std::string(calibration::verdict_name(t.verdict)); };
@@ -357,8 +364,8 @@ int compare(const BatchArgs& a) {
     md << "- A smaller radial angle gives less damage: **" << (elsewhere.empty() ? verdict(t) : std::string("not testable here"))
        << "**. ";
     if (!elsewhere.empty())
-      md << "In " << elsewhere << " the stem broke away from the blade (stubble torn 50 % or more), and those breaks set the "
-         << "damage depth. ";
+      md << "In " << elsewhere << " the stem broke away from the blade (half of its breaks or more farther than 1 mm from "
+         << "the blade's faces), and those breaks set the damage depth. ";
     md << "The stubble's mean damage depth against the angle over " << ang.size() << " runs (" << range << "): " << t.why
        << (elsewhere.empty() ? "" : ", for what that is worth") << ".\n";
   }

@@ -9,6 +9,10 @@ rm -rf "$out" "$out.jobs"
 test "$(awk -F, 'NR > 1 && $4 == "complete"' "$out/compare.csv" | wc -l)" -eq 4 || { cat "$out/compare.csv"; exit 1; }
 grep -q "Do the study's findings hold here" "$out/compare.md"
 grep -q "The flat side leaves a smoother stubble than the bevel" "$out/compare.md"
+# both edge runs were severed at the blade (85 % and 90 % of their breaks within 1 mm of its faces),
+# so the finding is tested (one run a side: inconclusive), though the bevel's stubble face is 82 %
+# torn: testability goes by where the stem broke, not by the face's roughness
+grep -q "smoother stubble than the bevel: \*\*inconclusive\*\*" "$out/compare.md" || { grep "smoother" "$out/compare.md"; exit 1; }
 grep -q "A smaller radial angle gives less damage" "$out/compare.md"
 # the radial sweep's 0 degrees is the flat case's scenario: one run, shared, named as such
 grep -q "The same scenario, run once: 03_radial_0deg is 01_flat_to_stubble" "$out/compare.md" || { cat "$out/compare.md"; exit 1; }
