@@ -96,7 +96,8 @@ struct CuttingResult {
 };
 
 // The margin round the blade's faces within which a break counts as at the blade: a coarse
-// sphere's diameter (issue 14's criterion; scripts/cut_breaks.py and tests/check_output.py use it).
+// sphere's diameter (issue 14's criterion; scripts/cut_breaks.py and tests/check_output.py count with
+// the same 1 mm from run.h5's break table).
 constexpr double kAtBladeMargin = 1e-3;  // m
 
 // The curve's columns (CSV and HDF5), with their units.
