@@ -37,18 +37,30 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   return p;
 }
 
+namespace {
+// The blade's half thickness (its mesh's largest |z|) and how far its faces reach along the stem
+// from the cut plane, the tilt included.
+struct BladeExtent {
+  double half_thickness = 0, reach = 0;
+};
+BladeExtent blade_extent(const CuttingSetup& S) {
+  BladeExtent e;
+  for (const auto& v : S.cutter_mesh->vertices()) e.half_thickness = std::max(e.half_thickness, std::abs(v.z()));
+  e.reach = e.half_thickness / std::cos(S.tilt) + 0.5 * S.geometry.diameter * std::abs(std::tan(S.tilt));
+  return e;
+}
+}  // namespace
+
 void check_cutting_setup(const CuttingSetup& S) {
   if (!S.cutter_mesh) throw sim::UserError("cutting run: no cutter mesh");
   if (!(S.bond.kn > 0) || !(S.bond.ks > 0) || !(S.bond.sigma_max > 0) || !(S.bond.tau_max > 0) || !(S.bond.disk > 0))
     throw sim::UserError("cutting run: the bond parameters (k_n, k_s, sigma_max, tau_max, disk) must all be > 0");
-  const double L = S.geometry.length, r_s = 0.5 * S.geometry.diameter;
+  const double L = S.geometry.length;
   if (!(S.clamp_length > 0 && S.clamp_length < S.cut_position + 0.5 * L))
     throw sim::UserError("cutting run: the clamp (clamp_length) must end below the cut plane (cut_position)");
   if (!(S.top_clamp_length >= 0 && S.top_clamp_length < 0.5 * L - S.cut_position))
     throw sim::UserError("cutting run: the top clamp (top_clamp_length) must end above the cut plane (cut_position)");
-  double half_thickness = 0;
-  for (const auto& v : S.cutter_mesh->vertices()) half_thickness = std::max(half_thickness, std::abs(v.z()));
-  const double blade_reach = half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt));
+  const double blade_reach = blade_extent(S).reach;
   // the jaws must stop short of the blade's stubble-side face: the lever between them is > 0
   const double jaws_end = -0.5 * L + S.clamp_length;
   if (!(jaws_end < S.cut_position - blade_reach))
@@ -73,7 +85,7 @@ void check_cutting_setup(const CuttingSetup& S) {
 
 CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   check_cutting_setup(S);
-  const double L = S.geometry.length, r_s = 0.5 * S.geometry.diameter;
+  const double L = S.geometry.length;
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
@@ -104,12 +116,10 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
   b.feed_direction = sim::Vec3::UnitY();
-  double R = 0, half_thickness = 0;
-  for (const auto& v : S.cutter_mesh->vertices()) {
-    R = std::max(R, std::hypot(v.x(), v.y()));
-    half_thickness = std::max(half_thickness, std::abs(v.z()));
-  }
-  const double blade_reach = half_thickness / std::cos(S.tilt) + r_s * std::abs(std::tan(S.tilt));
+  double R = 0;
+  for (const auto& v : S.cutter_mesh->vertices()) R = std::max(R, std::hypot(v.x(), v.y()));
+  const BladeExtent blade = blade_extent(S);
+  const double half_thickness = blade.half_thickness, blade_reach = blade.reach;
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;
