@@ -85,8 +85,8 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    m.crushes ? m.inv_sigma_c_max.data() : nullptr,
                    m.softens ? m.softening.data() : nullptr, m.softens ? b.damage.data() : nullptr,
                    s.x.data()->data(), s.v.data()->data(), s.w.data()->data(),
-                   b.fn.data(), b.mn.data(), b.ft.data()->data(), b.mt.data()->data(), b.n.data()->data(),
-                   b.force_j.data()->data(), b.torque_i.data()->data(), b.torque_j.data()->data(),
+                   b.fn.data(), b.mn.data(), b.ft.data(), b.mt.data(), b.n.data(),
+                   b.force_j.data(), b.torque_i.data(), b.torque_j.data(),
                    b.sigma.data(), b.tau.data(), b.intact.data(), held, dt};
   BreakContext context{&m, &s, &pm, step, time, &events};
   const BondBreakSink sink{report_break, &context};

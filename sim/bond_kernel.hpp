@@ -11,8 +11,14 @@
 
 namespace sim {
 
+// The per-bond vectors' block: item k's component c of a bond vector array is at
+// (k / kBondVectorBlock) * 3 kBondVectorBlock + c kBondVectorBlock + k % kBondVectorBlock
+// (sim/blocked_vec3.hpp). A multiple of every lane width.
+constexpr int kBondVectorBlock = 8;
+
 // Raw views of the BondModel (constant) and BondState (changing) arrays and the particles'.
-// Vectors are 3 doubles per item (Vec3 is 3 contiguous doubles).
+// The particles' vectors are 3 doubles per item (Vec3 is 3 contiguous doubles); the bonds'
+// (ft, mt, nv and the three outputs) are blocked, as above.
 struct BondKernelArgs {
   const int* bi;
   const int* bj;

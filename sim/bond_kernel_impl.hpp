@@ -99,26 +99,39 @@ template <class V> inline V3<V> gather3(const double* p, const int* idx) {
     return r;
   }
 }
-template <class V> inline V3<V> load3(const double* p, long k0) {
+// Items k0 .. k0 + lanes - 1 of a blocked per-bond vector array (sim/blocked_vec3.hpp): one
+// whole-vector load or store per component (k0 is a multiple of the lane width, which divides
+// the block).
+inline long blocked(long k, int c) {
+  constexpr long B = kBondVectorBlock;
+  return (k / B) * (3 * B) + c * B + k % B;
+}
+template <class V> inline V3<V> load3b(const double* p, long k0) {
+  return {load<V>(p + blocked(k0, 0), 0), load<V>(p + blocked(k0, 1), 0), load<V>(p + blocked(k0, 2), 0)};
+}
+template <class V> inline void store(double* p, const V& a) {
   if constexpr (kLanes<V> == 1) {
-    const double* q = p + 3 * k0;
-    return {q[0], q[1], q[2]};
+    *p = a;
   } else {
-    V3<V> r;
-    for (int l = 0; l < kLanes<V>; ++l) {
-      const double* q = p + 3 * (k0 + l);
-      r.x[l] = q[0];
-      r.y[l] = q[1];
-      r.z[l] = q[2];
-    }
-    return r;
+    __builtin_memcpy(p, &a, sizeof(V));
   }
 }
-template <class V> inline void store3(double* p, long k, const V3<V>& a, int l) {
-  double* q = p + 3 * k;
-  q[0] = lane(a.x, l);
-  q[1] = lane(a.y, l);
-  q[2] = lane(a.z, l);
+template <class V> inline void store3b(double* p, long k0, const V3<V>& a) {
+  store<V>(p + blocked(k0, 0), a.x);
+  store<V>(p + blocked(k0, 1), a.y);
+  store<V>(p + blocked(k0, 2), a.z);
+}
+
+// The lanes whose bit is set in `bits`, as a lane mask.
+template <class V> inline auto lane_mask(unsigned bits) {
+  if constexpr (kLanes<V> == 1) {
+    return bits != 0;
+  } else {
+    using M = decltype(V{} > V{});
+    M m = {};
+    for (int l = 0; l < kLanes<V>; ++l) m[l] = ((bits >> l) & 1u) ? -1 : 0;
+    return m;
+  }
 }
 
 // Turns a vector stored in the old bond frame with the bond, by the small rotation theta (the
@@ -145,7 +158,7 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V3<V> d = xj - xi;
   const V len = norm(d);
   const V3<V> n = (splat<V>(1.0) / len) * d;
-  const V3<V> n_old = load3<V>(a.nv, k0);
+  const V3<V> n_old = load3b<V>(a.nv, k0);
   // The velocities are mid-step ones, so the kinematics are split along the mid-step normal
   // (second-order accurate: a rigidly turning pair then shows no relative motion). Its length
   // is cos(phi/2) for a turn phi per step (~1e-5 rad): 1 to within 1e-11.
@@ -160,8 +173,9 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V wn = dot(wrel, nm);
   const V3<V> wt = wrel - wn * nm;
   const V3<V> theta = cross(n_old, n) + ((splat<V>(0.5 * dt)) * dot(wsum, n)) * n;
-  V3<V> f_t = turn_with_bond(load3<V>(a.ft, k0), theta, n);
-  V3<V> m_t = turn_with_bond(load3<V>(a.mt, k0), theta, n);
+  const V3<V> ft_old = load3b<V>(a.ft, k0), mt_old = load3b<V>(a.mt, k0);
+  V3<V> f_t = turn_with_bond(ft_old, theta, n);
+  V3<V> m_t = turn_with_bond(mt_old, theta, n);
   // dF_n = -k_n A v_n dt ; dF_t = -k_s A v_t dt ; dM_n = -k_s J w_n dt ; dM_t = -k_n I w_t dt
   // (tangential increments projected onto the new plane, where the stored vectors live)
   const V f_n = load<V>(a.fn, k0) - (load<V>(a.knA, k0) * dt) * vn;
@@ -219,31 +233,31 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V3<V> torque_j = M - arm;   // (-half n) x F
   const V3<V> torque_i = -M - arm;  // (half n) x (-F)
   const V sig = keep * sigma, ta = keep * tau;
+  // The vectors, whole: a lane that is not live (broken, or held by a clamp) keeps its state,
+  // and carries no force, nor does one that breaks now (the gather adds every bond's outputs).
+  const auto live_m = lane_mask<V>(live);
+  const auto carries = m_and(live_m, m_not(breaks));
+  const V3<V> zero = {};
+  store3b(a.nv, k0, select(live_m, n, n_old));
+  store3b(a.ft, k0, select(live_m, f_t, ft_old));
+  store3b(a.mt, k0, select(live_m, m_t, mt_old));
+  store3b(a.force_j, k0, select(carries, F, zero));
+  store3b(a.torque_j, k0, select(carries, torque_j, zero));
+  store3b(a.torque_i, k0, select(carries, torque_i, zero));
   for (int l = 0; l < W; ++l) {
     if (!((live >> l) & 1u)) continue;
     const long k = k0 + l;
-    store3(a.nv, k, n, l);
     a.fn[k] = lane(f_n, l);
-    store3(a.ft, k, f_t, l);
     a.mn[k] = lane(m_n, l);
-    store3(a.mt, k, m_t, l);
     if (a.lambda) a.damage[k] = lane(damage, l);
     a.sigma[k] = static_cast<float>(lane(sig, l));
     a.tau[k] = static_cast<float>(lane(ta, l));
     if (m_lane(breaks, l)) {
       a.intact[k] = 0;
-      const V3<V> zero = {};
-      store3(a.force_j, k, zero, l);
-      store3(a.torque_i, k, zero, l);
-      store3(a.torque_j, k, zero, l);
       const BondBreak b{k, lane(s_pull, l), lane(s_bend, l), lane(t_shear, l), lane(t_twist, l),
                         lane(sigma, l), lane(tau, l), lane(rs, l), lane(rt, l), lane(rc, l)};
       sink.report(sink.context, b);
-      continue;
     }
-    store3(a.force_j, k, F, l);
-    store3(a.torque_j, k, torque_j, l);
-    store3(a.torque_i, k, torque_i, l);
   }
 }
 

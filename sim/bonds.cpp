@@ -94,8 +94,8 @@ void BondState::init(const BondModel& m, const ParticleState& s) {
   ft.assign(nb, Vec3::Zero());
   mn.assign(nb, 0.0);
   mt.assign(nb, Vec3::Zero());
-  n.resize(nb);
-  for (int b = 0; b < nb; ++b) n[b] = (s.x[m.j[b]] - s.x[m.i[b]]).normalized();
+  n.assign(nb, Vec3::Zero());
+  for (int b = 0; b < nb; ++b) n.set(b, (s.x[m.j[b]] - s.x[m.i[b]]).normalized());
   intact.assign(nb, 1);
   force_j.assign(nb, Vec3::Zero());
   torque_i.assign(nb, Vec3::Zero());

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "sim/blocked_vec3.hpp"
 #include "sim/particles.hpp"
 #include "sim/types.hpp"
 
@@ -81,17 +82,18 @@ struct BondBreakEvent {
 
 struct BondState {
   std::vector<double> fn;   // normal force on j along n (tension < 0), N
-  std::vector<Vec3> ft;     // tangential force on j, N
+  // The vectors are blocked (sim/blocked_vec3.hpp) for the kernel's whole-vector moves.
+  BlockedVec3 ft;           // tangential force on j, N
   std::vector<double> mn;   // twisting moment on j about n, N m
-  std::vector<Vec3> mt;     // bending moment on j, N m
-  std::vector<Vec3> n;      // unit normal i -> j at the last step
+  BlockedVec3 mt;           // bending moment on j, N m
+  BlockedVec3 n;            // unit normal i -> j at the last step
   std::vector<std::uint8_t> intact;
   // Damage D in [0, 1) of a softening bond (0 while it has never passed its strength): it
   // carries (1 - D) x its elastic forces and moments (but the whole of a normal compression:
   // the crack closes). Never decreases. Empty when no bond softens.
   std::vector<double> damage;
   // Per-step outputs of the bond stage, gathered per particle afterwards.
-  std::vector<Vec3> force_j, torque_i, torque_j;
+  BlockedVec3 force_j, torque_i, torque_j;
   std::vector<float> sigma, tau;  // current stresses, Pa (for output)
   void init(const BondModel& m, const ParticleState& s);
   int count_intact() const;

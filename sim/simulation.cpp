@@ -128,9 +128,9 @@ void Simulation::mark_held_bonds() {
     if (bonds.fn[b] != 0 || bonds.mn[b] != 0 || bonds.ft[b].squaredNorm() != 0 || bonds.mt[b].squaredNorm() != 0) continue;
     bond_held_[b] = 1;
     ++held_bonds_;
-    bonds.force_j[b].setZero();
-    bonds.torque_i[b].setZero();
-    bonds.torque_j[b].setZero();
+    bonds.force_j.set_zero(b);
+    bonds.torque_i.set_zero(b);
+    bonds.torque_j.set_zero(b);
   }
 }
 

@@ -35,8 +35,8 @@ void gather_and_kick(const ParticleModel& model, const BondModel& bond_model, co
       // in the sign.
       for (int q = bond_model.csr_start[p]; q < bond_model.csr_start[p + 1]; ++q) {
         const int c = bond_model.csr_bond[q];
-        if (c < 0) { f += bonds.force_j[~c]; t += bonds.torque_j[~c]; }
-        else { f -= bonds.force_j[c]; t += bonds.torque_i[c]; }
+        if (c < 0) { bonds.force_j.add_to(~c, f); bonds.torque_j.add_to(~c, t); }
+        else { bonds.force_j.subtract_from(c, f); bonds.torque_i.add_to(c, t); }
       }
     if (kick && a > 0 && model.inv_mass[p] > 0) {  // (clamped particles: no damping)
       // Cundall local damping: F_d = -alpha |F| sign(v), per component (Potyondy & Cundall

@@ -136,7 +136,7 @@ TEST_CASE("Bond: twist breaks at |M_n| R_B / J = tau_max, shear at |F_t| / A = t
 TEST_CASE("Bond: a rigidly rotating pair carries its tangential force round, without work", "[bond][rotation]") {
   Pair b(params());
   // preload a shear force, then spin the pair rigidly about z through its midpoint
-  b.bs.ft[0] = {0, 1.0, 0};
+  b.bs.ft.set(0, {0, 1.0, 0});
   const double w = 200.0;  // rad/s
   const Vec3 c = 0.5 * (b.ps.x[0] + b.ps.x[1]);
   for (long k = 1; k <= 20000; ++k) {

@@ -83,6 +83,15 @@ template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>&
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
+bool same_bits(const sim::BlockedVec3& a, const sim::BlockedVec3& b) {
+  if (a.size() != b.size()) return false;
+  for (long k = 0; k < a.size(); ++k) {
+    const sim::Vec3 x = a[k], y = b[k];
+    if (std::memcmp(x.data(), y.data(), sizeof(double) * 3) != 0) return false;
+  }
+  return true;
+}
+
 bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<sim::BondBreakEvent>& b) {
   if (a.size() != b.size()) return false;
   for (size_t e = 0; e < a.size(); ++e) {

@@ -1,0 +1,61 @@
+#pragma once
+// A per-bond array of 3-vectors in blocks of 8 items, each block its 8 x, then its 8 y, then its
+// 8 z components ("array of structures of arrays"): the bond kernel moves 4 or 8 consecutive
+// bonds' vectors with whole-vector loads and stores instead of lane by lane, and the array stays
+// one stream for the prefetchers (a plain structure of arrays, three streams per vector, was
+// tried on the Intel Xeon and was slower: benchmarks/2026-12-17-bond-kernel-simd.md).
+//
+// Item k's component c is at block_index(k, c); the kernel files compute the same index from
+// the raw data() (sim/bond_kernel_impl.hpp, with the block of sim/bond_kernel.hpp).
+#include <vector>
+
+#include "sim/bond_kernel.hpp"
+#include "sim/types.hpp"
+
+namespace sim {
+
+class BlockedVec3 {
+ public:
+  static constexpr int kBlock = kBondVectorBlock;
+  static long block_index(long k, int c) { return (k / kBlock) * (3 * kBlock) + c * kBlock + k % kBlock; }
+
+  void assign(long n, const Vec3& v) {
+    n_ = n;
+    d_.assign(static_cast<size_t>((n + kBlock - 1) / kBlock * 3 * kBlock), 0.0);
+    for (long k = 0; k < n; ++k) set(k, v);
+  }
+  long size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  Vec3 operator[](long k) const {
+    const double* b = d_.data() + block_index(k, 0);
+    return {b[0], b[kBlock], b[2 * kBlock]};
+  }
+  void set(long k, const Vec3& v) {
+    double* b = d_.data() + block_index(k, 0);
+    b[0] = v.x();
+    b[kBlock] = v.y();
+    b[2 * kBlock] = v.z();
+  }
+  void set_zero(long k) { set(k, Vec3::Zero()); }
+  // Adds item k to `to` (the per-particle gather), without building a temporary.
+  void add_to(long k, Vec3& to) const {
+    const double* b = d_.data() + block_index(k, 0);
+    to.x() += b[0];
+    to.y() += b[kBlock];
+    to.z() += b[2 * kBlock];
+  }
+  void subtract_from(long k, Vec3& to) const {
+    const double* b = d_.data() + block_index(k, 0);
+    to.x() -= b[0];
+    to.y() -= b[kBlock];
+    to.z() -= b[2 * kBlock];
+  }
+  double* data() { return d_.data(); }
+  const double* data() const { return d_.data(); }
+
+ private:
+  std::vector<double> d_;  // padded to whole blocks (the padding stays zero)
+  long n_ = 0;
+};
+
+}  // namespace sim
