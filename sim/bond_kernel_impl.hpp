@@ -122,6 +122,26 @@ template <class V> inline void store3b(double* p, long k0, const V3<V>& a) {
   store<V>(p + blocked(k0, 2), a.z);
 }
 
+template <int W> struct FloatLanes;
+template <> struct FloatLanes<4> { using type = float __attribute__((vector_size(16))); };
+template <> struct FloatLanes<8> { using type = float __attribute__((vector_size(32))); };
+
+// Lanes k0 .. of a float array (the stresses kept for output), the lanes of `live` only.
+template <class V> inline void store_float(float* p, const V& a, unsigned live) {
+  if constexpr (kLanes<V> == 1) {
+    *p = static_cast<float>(a);
+  } else {
+    using F = typename FloatLanes<kLanes<V>>::type;
+    const F f = __builtin_convertvector(a, F);
+    if (live == (1u << kLanes<V>) - 1) {
+      __builtin_memcpy(p, &f, sizeof(F));
+    } else {
+      for (int l = 0; l < kLanes<V>; ++l)
+        if ((live >> l) & 1u) p[l] = f[l];
+    }
+  }
+}
+
 // The lanes whose bit is set in `bits`, as a lane mask.
 template <class V> inline auto lane_mask(unsigned bits) {
   if constexpr (kLanes<V> == 1) {
@@ -178,9 +198,10 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   V3<V> m_t = turn_with_bond(mt_old, theta, n);
   // dF_n = -k_n A v_n dt ; dF_t = -k_s A v_t dt ; dM_n = -k_s J w_n dt ; dM_t = -k_n I w_t dt
   // (tangential increments projected onto the new plane, where the stored vectors live)
-  const V f_n = load<V>(a.fn, k0) - (load<V>(a.knA, k0) * dt) * vn;
+  const V fn_old = load<V>(a.fn, k0), mn_old = load<V>(a.mn, k0);
+  const V f_n = fn_old - (load<V>(a.knA, k0) * dt) * vn;
   f_t = f_t - (load<V>(a.ksA, k0) * dt) * (vt - dot(vt, n) * n);
-  const V m_n = load<V>(a.mn, k0) - (load<V>(a.ksJ, k0) * dt) * wn;
+  const V m_n = mn_old - (load<V>(a.ksJ, k0) * dt) * wn;
   m_t = m_t - (load<V>(a.knI, k0) * dt) * (wt - dot(wt, n) * n);
   // sigma = -F_n/A + |M_t| R_B / I ; tau = |F_t|/A + |M_n| R_B / J  (tension positive)
   const V inv_area = load<V>(a.inv_area, k0);
@@ -196,9 +217,10 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   // grows (unloading and reloading go along the secant), the bond breaks at r >= lambda.
   const V one = splat<V>(1.0);
   auto breaks = m_or(rs > one, rt > one);
-  V keep = one, damage = {};
+  V keep = one, damage = {}, damage_old = {};
   if (a.lambda) {
     const V lam = load<V>(a.lambda, k0), old = load<V>(a.damage, k0);
+    damage_old = old;
     const auto soft = lam > one;
     const V r = rs < rt ? rt : rs;
     const auto soft_breaks = r >= lam;
@@ -244,20 +266,21 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   store3b(a.force_j, k0, select(carries, F, zero));
   store3b(a.torque_j, k0, select(carries, torque_j, zero));
   store3b(a.torque_i, k0, select(carries, torque_i, zero));
-  for (int l = 0; l < W; ++l) {
-    if (!((live >> l) & 1u)) continue;
+  store<V>(a.fn + k0, live_m ? f_n : fn_old);
+  store<V>(a.mn + k0, live_m ? m_n : mn_old);
+  if (a.lambda) store<V>(a.damage + k0, live_m ? damage : damage_old);
+  store_float<V>(a.sigma + k0, sig, live);
+  store_float<V>(a.tau + k0, ta, live);
+  unsigned breaking = 0;  // the live lanes that break now: their events
+  for (int l = 0; l < W; ++l) breaking |= static_cast<unsigned>(m_lane(breaks, l)) << l;
+  breaking &= live;
+  for (int l = 0; breaking && l < W; ++l) {
+    if (!((breaking >> l) & 1u)) continue;
     const long k = k0 + l;
-    a.fn[k] = lane(f_n, l);
-    a.mn[k] = lane(m_n, l);
-    if (a.lambda) a.damage[k] = lane(damage, l);
-    a.sigma[k] = static_cast<float>(lane(sig, l));
-    a.tau[k] = static_cast<float>(lane(ta, l));
-    if (m_lane(breaks, l)) {
-      a.intact[k] = 0;
-      const BondBreak b{k, lane(s_pull, l), lane(s_bend, l), lane(t_shear, l), lane(t_twist, l),
-                        lane(sigma, l), lane(tau, l), lane(rs, l), lane(rt, l), lane(rc, l)};
-      sink.report(sink.context, b);
-    }
+    a.intact[k] = 0;
+    const BondBreak b{k, lane(s_pull, l), lane(s_bend, l), lane(t_shear, l), lane(t_twist, l),
+                      lane(sigma, l), lane(tau, l), lane(rs, l), lane(rt, l), lane(rc, l)};
+    sink.report(sink.context, b);
   }
 }
 
