@@ -38,14 +38,17 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
 }
 
 namespace {
-// The blade's half thickness (its mesh's largest |z|) and how far its faces reach along the stem
-// from the cut plane, the tilt included.
+// The blade's radius (its mesh's largest distance from the axis), half thickness (its largest
+// |z|) and how far its faces reach along the stem from the cut plane, the tilt included.
 struct BladeExtent {
-  double half_thickness = 0, reach = 0;
+  double radius = 0, half_thickness = 0, reach = 0;
 };
 BladeExtent blade_extent(const CuttingSetup& S) {
   BladeExtent e;
-  for (const auto& v : S.cutter_mesh->vertices()) e.half_thickness = std::max(e.half_thickness, std::abs(v.z()));
+  for (const auto& v : S.cutter_mesh->vertices()) {
+    e.radius = std::max(e.radius, std::hypot(v.x(), v.y()));
+    e.half_thickness = std::max(e.half_thickness, std::abs(v.z()));
+  }
   e.reach = e.half_thickness / std::cos(S.tilt) + 0.5 * S.geometry.diameter * std::abs(std::tan(S.tilt));
   return e;
 }
@@ -116,10 +119,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
   b.feed_direction = sim::Vec3::UnitY();
-  double R = 0;
-  for (const auto& v : S.cutter_mesh->vertices()) R = std::max(R, std::hypot(v.x(), v.y()));
   const BladeExtent blade = blade_extent(S);
-  const double half_thickness = blade.half_thickness, blade_reach = blade.reach;
+  const double R = blade.radius, half_thickness = blade.half_thickness, blade_reach = blade.reach;
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;

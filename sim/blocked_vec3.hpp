@@ -22,10 +22,10 @@ class BlockedVec3 {
   void assign(long n, const Vec3& v) {
     n_ = n;
     d_.assign(static_cast<size_t>((n + kBlock - 1) / kBlock * 3 * kBlock), 0.0);
-    for (long k = 0; k < n; ++k) set(k, v);
+    if (v != Vec3::Zero())
+      for (long k = 0; k < n; ++k) set(k, v);
   }
   long size() const { return n_; }
-  bool empty() const { return n_ == 0; }
   Vec3 operator[](long k) const {
     const double* b = d_.data() + block_index(k, 0);
     return {b[0], b[kBlock], b[2 * kBlock]};

@@ -324,7 +324,8 @@ int compare(const BatchArgs& a) {
     return std::isnan(f) ? value(c, "stubble_torn_fraction") < 50 : f > 50;
   };
   auto where = [&](const Case& c) {
-    return c.id + " (" + sim::fmt("%.0f", value(c, "breaks_at_blade_fraction")) + " % of the breaks at the blade; stubble face " +
+    const double f = value(c, "breaks_at_blade_fraction");  // NaN in a summary from before the count
+    return c.id + " (" + (std::isnan(f) ? std::string() : sim::fmt("%.0f", f) + " % of the breaks at the blade; ") + "stubble face " +
            sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
            sim::fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)";
   };
