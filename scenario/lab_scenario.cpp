@@ -73,6 +73,10 @@ static void read_materials(ScenarioReader& r, stem::MaterialSpec& m) {
   };
   pair("contact.stem_stem", m.stem_stem, stem::cks::e_cks_cks, stem::cks::mu_cks_cks, stem::cks::mur_cks_cks);
   pair("contact.stem_steel", m.stem_steel, stem::cks::e_cks_steel, stem::cks::mu_cks_steel, stem::cks::mur_cks_steel);
+  // The rolling resistance's law for both pairs (sim/rolling_resistance.hpp, docs/physics.md).
+  const auto rolling = r.choice("contact.rolling_model", std::string("constant_torque"), {"constant_torque", "elastic_plastic"});
+  m.stem_stem.rolling_model = m.stem_steel.rolling_model =
+      rolling == "elastic_plastic" ? sim::RollingModel::elastic_plastic : sim::RollingModel::constant_torque;
   m.mass_from_bulk = r.choice("stem.mass", std::string("bulk"), {"bulk", "particle"}) == "bulk";
   read_tissues(r, m);
 }

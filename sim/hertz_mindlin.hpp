@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/material.hpp"
+#include "sim/rolling_resistance.hpp"
 #include "sim/types.hpp"
 
 namespace sim {
@@ -25,6 +26,7 @@ struct ContactInput {
 struct ContactOutput {
   Vec3 force;       // on self, N
   double fn_abs;    // |normal force|, N (for rolling friction)
+  double kn_secant; // F_n,el / delta, N/m (the rolling spring's stiffness scales with it)
 };
 
 // Rotates a stored tangential vector into the current tangent plane, keeping its length
@@ -63,18 +65,7 @@ inline ContactOutput hertz_mindlin(const ContactInput& c, const PairProps& p, do
     ft *= ft_max / ft_abs;
     history = -ft / s_t;
   }
-  return {fn * c.n + ft, std::abs(fn)};
-}
-
-// EDEM rolling friction, constant directional torque: T_r = -mu_r |F_n| R_i w_i / |w_i|.
-// The torque is capped at I |w| / dt so that one step can stop a spin but never reverse it
-// (without the cap a resting sphere chatters about w = 0).
-inline Vec3 rolling_torque(double mu_r, double fn_abs, double radius, const Vec3& w,
-                           double inertia, double dt) {
-  const double wn = w.norm();
-  if (wn < 1e-300 || mu_r == 0.0) return Vec3::Zero();
-  const double t = std::min(mu_r * fn_abs * radius, inertia * wn / dt);
-  return (-t / wn) * w;
+  return {fn * c.n + ft, std::abs(fn), fn_el / c.delta};
 }
 
 }  // namespace sim

@@ -14,6 +14,7 @@ PairProps mix(const Material& a, const Material& b, const PairCoefficients& c) {
   p.beta = c.restitution >= 1.0 ? 0.0 : le / std::sqrt(le * le + kPi * kPi);
   p.mu_s = c.static_friction;
   p.mu_r = c.rolling_friction;
+  p.rolling = c.rolling_model;
   return p;
 }
 
@@ -62,6 +63,12 @@ void MaterialTable::finalize() {
       if (!coeff_set_[a * n + b]) continue;  // pair never in contact in this run
       props_[a * n + b] = mix(materials_[a], materials_[b], coeffs_[a * n + b]);
     }
+}
+
+bool MaterialTable::any_rolling_spring() const {
+  for (const auto& p : props_)
+    if (p.rolling == RollingModel::elastic_plastic && p.mu_r > 0) return true;
+  return false;
 }
 
 }  // namespace sim

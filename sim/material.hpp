@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/rolling_resistance.hpp"
 #include "sim/types.hpp"
 
 namespace sim {
@@ -21,6 +22,7 @@ struct PairCoefficients {
   double restitution = 0.5;      // e, -
   double static_friction = 0.5;  // mu_s, -
   double rolling_friction = 0.0; // mu_r, -
+  RollingModel rolling_model = RollingModel::constant_torque;  // sim/rolling_resistance.hpp
 };
 
 // Everything the Hertz-Mindlin law needs for one material pair, precomputed.
@@ -30,6 +32,7 @@ struct PairProps {
   double beta = 0;     // damping ratio from e, negative for e < 1
   double mu_s = 0;
   double mu_r = 0;
+  RollingModel rolling = RollingModel::constant_torque;
 };
 
 // 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2 ; 1/G* = 2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2
@@ -51,6 +54,9 @@ class MaterialTable {
   // pair would otherwise get E* = 0, that is no contact force at all.
   void require_pair(int a, int b) const;
   void finalize();  // forms every PairProps; call after all materials and pairs are set
+  // Some pair resists rolling with a spring (RollingModel::elastic_plastic): the contacts then
+  // keep a rolling torque as history.
+  bool any_rolling_spring() const;
 
  private:
   std::vector<Material> materials_;

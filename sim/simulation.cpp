@@ -136,6 +136,7 @@ void Simulation::mark_held_bonds() {
 
 TimeStepReport Simulation::prepare() {
   materials.finalize();
+  contacts_.keeps_rolling = materials.any_rolling_spring();
   apply_mass_scaling();
   // Every material pair that can touch must have coefficients: the particles' materials among
   // themselves and with every wall's.

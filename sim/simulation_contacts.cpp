@@ -8,6 +8,7 @@
 
 #include "sim/hertz_mindlin.hpp"
 #include "sim/parallel.hpp"
+#include "sim/rolling_resistance.hpp"
 
 namespace sim {
 
@@ -28,6 +29,7 @@ void pair_contacts(const ParticleModel& model, const MaterialTable& materials, c
   const long np = static_cast<long>(contacts.pairs.size());
   auto& touch = contacts.touch;
   auto& hist = contacts.hist;
+  Vec3* roll = contacts.roll.empty() ? nullptr : contacts.roll.data();
   auto& force_j = scratch.pair_force_j;
   auto& torque_i = scratch.pair_torque_i;
   auto& torque_j = scratch.pair_torque_j;
@@ -40,6 +42,7 @@ void pair_contacts(const ParticleModel& model, const MaterialTable& materials, c
       if (touch[k]) {
         touch[k] = 0;
         hist[k].setZero();
+        if (roll) roll[k].setZero();
         force_j[k].setZero();
         torque_i[k].setZero();
         torque_j[k].setZero();
@@ -57,10 +60,19 @@ void pair_contacts(const ParticleModel& model, const MaterialTable& materials, c
     touch[k] = 1;
     const ContactOutput out = hertz_mindlin(in, pp, dt, hist[k]);
     force_j[k] = out.force;
-    torque_j[k] = (-aj * n).cross(out.force) +
-                        rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
-    torque_i[k] = (ai * n).cross(-out.force) +
-                        rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
+    torque_j[k] = (-aj * n).cross(out.force);
+    torque_i[k] = (ai * n).cross(-out.force);
+    if (pp.rolling == RollingModel::elastic_plastic) {
+      if (roll) {  // null only when mu_r is 0 for every pair that has the spring
+        const Vec3 m = rolling_spring_torque(pp.mu_r, out.fn_abs, out.kn_secant, 2 * ri * rj / (ri + rj), n,
+                                             state.w[j] - state.w[i], dt, roll[k]);
+        torque_j[k] += m;
+        torque_i[k] -= m;
+      }
+    } else {
+      torque_j[k] += rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
+      torque_i[k] += rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);
+    }
   });
 }
 
@@ -76,29 +88,42 @@ void wall_contacts(const ParticleModel& model, const MaterialTable& materials, s
       const int p = slot.particle;
       WallHit hits[4];
       const int nh = wall_hits(w, state.x[p], model.radius[p], hits);
-      Vec3 new_normal[4], new_hist[4];
+      Vec3 new_normal[4], new_hist[4], new_roll[4];
       SlotOut o{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
       const PairProps& pp = materials.pair(model.material[p], w.material);
       for (int h = 0; h < nh; ++h) {
         // carry the tangential history of the contact with the nearest normal last step
-        Vec3 hist = Vec3::Zero();
+        Vec3 hist = Vec3::Zero(), roll = Vec3::Zero();
         double best = 0.9;
         for (int q = 0; q < slot.n_hist; ++q)
-          if (slot.normal[q].dot(hits[h].normal) > best) { best = slot.normal[q].dot(hits[h].normal); hist = slot.hist[q]; }
+          if (slot.normal[q].dot(hits[h].normal) > best) {
+            best = slot.normal[q].dot(hits[h].normal);
+            hist = slot.hist[q];
+            roll = slot.roll[q];
+          }
         const Vec3& n = hits[h].normal;
         const double a = model.radius[p] - 0.5 * hits[h].overlap;
         const Vec3 vrel = state.v[p] + state.w[p].cross(-a * n) - w.point_velocity(hits[h].point);
         ContactInput in{n, hits[h].overlap, vrel, model.radius[p], model.mass[p]};
         const ContactOutput co = hertz_mindlin(in, pp, dt, hist);
         o.f += co.force;
-        o.t += (-a * n).cross(co.force) +
-               rolling_torque(pp.mu_r, co.fn_abs, model.radius[p], state.w[p], model.inertia[p], dt);
+        o.t += (-a * n).cross(co.force);
+        if (pp.rolling == RollingModel::elastic_plastic)
+          o.t += rolling_spring_torque(pp.mu_r, co.fn_abs, co.kn_secant, model.radius[p], n,
+                                       state.w[p] - w.state.angular_velocity, dt, roll);
+        else
+          o.t += rolling_torque(pp.mu_r, co.fn_abs, model.radius[p], state.w[p], model.inertia[p], dt);
         o.wall_t += (hits[h].point - w.state.origin).cross(-co.force);
         new_normal[h] = n;
         new_hist[h] = hist;
+        new_roll[h] = roll;
       }
       slot.n_hist = nh;
-      for (int h = 0; h < nh; ++h) { slot.normal[h] = new_normal[h]; slot.hist[h] = new_hist[h]; }
+      for (int h = 0; h < nh; ++h) {
+        slot.normal[h] = new_normal[h];
+        slot.hist[h] = new_hist[h];
+        slot.roll[h] = new_roll[h];
+      }
       out[s] = o;
     });
     Vec3 wf = Vec3::Zero(), wt = Vec3::Zero();

@@ -47,14 +47,21 @@ void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, 
   old_hist.swap(hist);
   std::vector<std::uint8_t>& old_touch = scratch.spare_touch;
   old_touch.swap(touch);
+  auto& roll = contacts.roll;
+  const bool rolls = contacts.keeps_rolling;
+  std::vector<Vec3>& old_roll = scratch.spare_roll;
+  old_roll.swap(roll);
   scratch.grid.build(state.x, model.radius, scratch.skin, pairs);
   const size_t np = pairs.size();
   hist.assign(np, Vec3::Zero());
   touch.assign(np, 0);
+  if (rolls) roll.assign(np, Vec3::Zero()); else roll.clear();
+  const bool carry_roll = rolls && old_roll.size() == old_pairs.size();
   for (size_t a = 0, b = 0; a < np && b < old_pairs.size();) {
     if (pairs[a] == old_pairs[b]) {
       hist[a] = old_hist[b];
       touch[a] = old_touch[b];
+      if (carry_roll) roll[a] = old_roll[b];
       ++a; ++b;
     } else if (pairs[a] < old_pairs[b]) {
       ++a;

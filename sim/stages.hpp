@@ -24,7 +24,10 @@ namespace sim {
 struct PairContacts {
   std::vector<std::pair<int, int>> pairs;  // (i, j), i < j, sorted
   std::vector<Vec3> hist;                  // each pair's tangential spring, m
+  std::vector<Vec3> roll;                  // each pair's rolling spring torque on j, N m (empty
+                                           // unless a pair resists rolling with a spring)
   std::vector<std::uint8_t> touch;         // 1 while the pair overlaps
+  bool keeps_rolling = false;              // set from MaterialTable::any_rolling_spring()
   int touching() const;
 };
 
@@ -41,7 +44,7 @@ struct StepScratch {
   double skin = 0;                                // m
   // spare storage of the last list and history, and the rebuild's own scratch
   std::vector<std::pair<int, int>> spare_pairs;
-  std::vector<Vec3> spare_hist;
+  std::vector<Vec3> spare_hist, spare_roll;
   std::vector<std::uint8_t> spare_touch;
   std::vector<int> csr_fill;
   std::vector<std::vector<WallContactSlot>> spare_slots;

@@ -30,6 +30,7 @@ struct WallContactSlot {
   int n_hist = 0;
   Vec3 normal[4];   // normals of the contacts last step, to carry tangential history over
   Vec3 hist[4];
+  Vec3 roll[4];     // rolling spring torques on the particle, N m (sim/rolling_resistance.hpp)
 };
 
 // What a wall does while the run steps (the stages write it; a coupled body of machine/ sets
