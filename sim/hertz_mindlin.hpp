@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "sim/material.hpp"
-#include "sim/rolling_resistance.hpp"
 #include "sim/types.hpp"
 
 namespace sim {

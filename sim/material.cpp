@@ -67,7 +67,7 @@ void MaterialTable::finalize() {
 
 bool MaterialTable::any_rolling_spring() const {
   for (const auto& p : props_)
-    if (p.rolling == RollingModel::elastic_plastic && p.mu_r > 0) return true;
+    if (p.rolling == RollingModel::elastic_plastic) return true;
   return false;
 }
 

@@ -62,13 +62,11 @@ void pair_contacts(const ParticleModel& model, const MaterialTable& materials, c
     force_j[k] = out.force;
     torque_j[k] = (-aj * n).cross(out.force);
     torque_i[k] = (ai * n).cross(-out.force);
-    if (pp.rolling == RollingModel::elastic_plastic) {
-      if (roll) {  // null only when mu_r is 0 for every pair that has the spring
-        const Vec3 m = rolling_spring_torque(pp.mu_r, out.fn_abs, out.kn_secant, 2 * ri * rj / (ri + rj), n,
-                                             state.w[j] - state.w[i], dt, roll[k]);
-        torque_j[k] += m;
-        torque_i[k] -= m;
-      }
+    if (pp.rolling == RollingModel::elastic_plastic) {  // then roll is kept (any_rolling_spring)
+      const Vec3 m = rolling_spring_torque(pp.mu_r, out.fn_abs, out.kn_secant, 2 * ri * rj / (ri + rj), n,
+                                           state.w[j] - state.w[i], dt, roll[k]);
+      torque_j[k] += m;
+      torque_i[k] -= m;
     } else {
       torque_j[k] += rolling_torque(pp.mu_r, out.fn_abs, rj, state.w[j], model.inertia[j], dt);
       torque_i[k] += rolling_torque(pp.mu_r, out.fn_abs, ri, state.w[i], model.inertia[i], dt);

@@ -131,8 +131,6 @@ GapConfig read_gap_config(const std::string& file) {
   c.levels = r.integer("effects.levels", 1, 1, 2);
   c.default_cv = r.number("effects.default_cv", 0.1, {0, 1, true, false});
   c.checks = r.integer("effects.checks", 1, 0, 5);
-  c.scan = r.integer("effects.scan", 0, 0, 20);
-  if (c.scan == 1) r.fail("effects.scan", "1", "a line scan needs at least 2 points per parameter (0: no scan)");
   c.grid = r.choice("effects.design", std::string("grid"), {"grid", "one_at_a_time"}) == "grid";
   for (const auto& t : stem::lab_tests()) {
     const std::string key = std::string("rig.speed.") + t.name;
@@ -283,86 +281,42 @@ calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vecto
   return in;
 }
 
-namespace {
-// Whether `v` lies within kCheckTolerance of the prior's span (in every parameter's fitted
-// coordinate) of an effect's simulated point: its base or one of its levels.
-bool near_simulated(const calibration::EffectInfo& e, const calibration::DiagnosisInput& in, const std::vector<double>& v) {
-  auto near = [&](const std::vector<double>& w) {
-    for (size_t k = 0; k < w.size(); ++k) {
-      const auto& ep = e.parameters[k];
-      const double span = std::abs(calibration::to_coordinate(ep.coordinate, ep.prior_hi) -
-                                   calibration::to_coordinate(ep.coordinate, ep.prior_lo));
-      const double a = calibration::to_coordinate(ep.coordinate, w[k]), b = calibration::to_coordinate(ep.coordinate, v[k]);
-      if (!(a == b) && !(std::abs(a - b) <= kCheckTolerance * span)) return false;
-    }
-    return true;
-  };
-  bool known = near(in.base_values.at(e.name));
-  const auto it = in.levels.find(e.name);
-  if (it != in.levels.end())
-    for (const auto& lv : it->second) known = known || near(lv.values);
-  return known;
-}
-
-std::vector<double> fitted_values(const calibration::EffectInfo& e, const calibration::EffectFit& f) {
-  std::vector<double> v;
-  for (size_t k = 0; k < e.parameters.size(); ++k) v.push_back(f.parameters[k].value / e.parameters[k].to_unit);
-  return v;
-}
-}  // namespace
-
 std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
                                                            const std::string& cache, const std::vector<std::string>& labels,
                                                            int jobs, const std::string& job_list, const std::string& command,
                                                            const std::string& tag) {
   calibration::Diagnosis d = calibration::diagnose(in);
-  // Simulates `sims` (none already near a simulated point), adds them to their effects' points
-  // and refits. False: a job list was written.
-  auto add_and_refit = [&](const std::vector<GapSimulation>& sims) {
-    if (!run_simulations(c, sims, labels, jobs, job_list, command)) return false;
-    for (const auto& s : sims) in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
+  for (int round = 1; round <= c.checks; ++round) {
+    std::vector<GapSimulation> checks;
+    // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
+    // error can rank the true effect low (a softening fitted between brittle and its prior's
+    // end), and only its check can lift it.
+    for (const auto& f : d.ranked) {
+      const calibration::EffectInfo& e = calibration::require_effect(f.name, c.file);
+      if (e.kind != calibration::EffectKind::material || !(f.evidence > 0)) continue;
+      std::vector<double> v;
+      for (size_t k = 0; k < e.parameters.size(); ++k) v.push_back(f.parameters[k].value / e.parameters[k].to_unit);
+      // the optimum is (within 1 % of the prior's span in every parameter) a simulated point already
+      auto near = [&](const std::vector<double>& w) {
+        for (size_t k = 0; k < w.size(); ++k) {
+          const auto& ep = e.parameters[k];
+          const double span = std::abs(calibration::to_coordinate(ep.coordinate, ep.prior_hi) -
+                                       calibration::to_coordinate(ep.coordinate, ep.prior_lo));
+          const double a = calibration::to_coordinate(ep.coordinate, w[k]), b = calibration::to_coordinate(ep.coordinate, v[k]);
+          if (!(a == b) && !(std::abs(a - b) <= kCheckTolerance * span)) return false;
+        }
+        return true;
+      };
+      bool known = near(in.base_values.at(e.name));
+      for (const auto& lv : in.levels[e.name]) known = known || near(lv.values);
+      if (known) continue;
+      checks.push_back(effect_simulation(c, cache, labels, e, v, tag + "check " + std::to_string(round) + " " + level_id(e, v)));
+    }
+    if (checks.empty()) break;
+    if (!run_simulations(c, checks, labels, jobs, job_list, command)) return std::nullopt;
+    for (const auto& s : checks) in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
     d = calibration::diagnose(in);
-    return true;
-  };
-  auto check_rounds = [&](const std::string& stage) {
-    for (int round = 1; round <= c.checks; ++round) {
-      std::vector<GapSimulation> checks;
-      // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
-      // error can rank the true effect low (a softening fitted between brittle and its prior's
-      // end), and only its check can lift it.
-      for (const auto& f : d.ranked) {
-        const calibration::EffectInfo& e = calibration::require_effect(f.name, c.file);
-        if (e.kind != calibration::EffectKind::material || !(f.evidence > 0)) continue;
-        const std::vector<double> v = fitted_values(e, f);
-        // the optimum is (within 1 % of the prior's span in every parameter) a simulated point already
-        if (near_simulated(e, in, v)) continue;
-        checks.push_back(effect_simulation(c, cache, labels, e, v, tag + stage + "check " + std::to_string(round) + " " + level_id(e, v)));
-      }
-      if (checks.empty()) break;
-      if (!add_and_refit(checks)) return false;
-    }
-    return true;
-  };
-  if (!check_rounds("")) return std::nullopt;
-  if (c.scan < 2 || d.ranked.empty()) return d;
-  // The global step: line scans of the first-ranked effect through its fitted optimum.
-  const calibration::EffectInfo& top = calibration::require_effect(d.ranked.front().name, c.file);
-  if (top.kind != calibration::EffectKind::material || top.parameters.size() < 2) return d;
-  const std::vector<double> opt = fitted_values(top, d.ranked.front());
-  std::vector<GapSimulation> scans;
-  for (size_t p = 0; p < top.parameters.size(); ++p) {
-    const auto& ep = top.parameters[p];
-    const double lo = calibration::to_coordinate(ep.coordinate, ep.prior_lo), hi = calibration::to_coordinate(ep.coordinate, ep.prior_hi);
-    for (int i = 0; i < c.scan; ++i) {
-      std::vector<double> v = opt;
-      v[p] = calibration::from_coordinate(ep.coordinate, lo + (hi - lo) * i / (c.scan - 1));
-      if (near_simulated(top, in, v)) continue;
-      scans.push_back(effect_simulation(c, cache, labels, top, v, tag + "scan " + level_id(top, v)));
-    }
   }
-  if (scans.empty()) return d;
-  if (!add_and_refit(scans)) return std::nullopt;
-  if (!check_rounds("after the scan ")) return std::nullopt;
   return d;
 }
 

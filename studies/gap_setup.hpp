@@ -26,7 +26,6 @@ struct GapConfig {
   bool grid = true;         // effects.design: every combination of the levels (else one parameter at a time)
   double default_cv = 0.1;  // the scale of a measured feature without specimen scatter
   int checks = 1;           // rounds of the simulator's check of the material effects' optima
-  int scan = 0;             // effects.scan: points per parameter of the global step's line scans (0: none)
   std::map<std::string, double> rig_speed;  // m/s, by test name
   double reference_speed = 0;               // m/s
   // [selftest]
@@ -67,12 +66,8 @@ calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vecto
 // The diagnosis with the simulator's check (docs/gap.md, "The simulator's check"): after each
 // fit, every material effect that lowers the misfit is simulated at its fitted values (unless
 // within 1 % of a simulated point) and the simulation joins its surrogate's points; then
-// refitted, `c.checks` rounds at most. Then, with `c.scan` > 0, the global step (docs/gap.md,
-// "The global step"): when the first-ranked effect is a material effect of two or more
-// parameters, each of its parameters is simulated at `c.scan` points evenly spread across its
-// prior (in its fitted coordinate), the others at their fitted values, and the checks run again.
-// The checks alone are a local search: they refine the basin the surrogate starts them in.
-// Returns nullopt when a job list was written instead.
+// refitted, `c.checks` rounds at most. Returns
+// nullopt when a job list was written instead.
 std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
                                                            const std::string& cache, const std::vector<std::string>& labels,
                                                            int jobs, const std::string& job_list, const std::string& command,
