@@ -22,7 +22,11 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
   std::vector<Observation> obs;
   for (const auto& g : rows) {
     if (g.feature == "scatter_cv" || g.feature == "diameter_exponent" || !std::isfinite(g.measured)) continue;
-    Observation o{g.test, g.feature, g.unit, g.measured, NAN, false, {}};
+    Observation o;
+    o.test = g.test;
+    o.feature = g.feature;
+    o.unit = g.unit;
+    o.measured = g.measured;
     if (std::isfinite(g.measured_sd) && g.measured_sd > 0) {
       // The model predicts the specimens' mean, so a feature's noise is the mean's standard
       // error, sd / sqrt(n) (a published sd without its n: the sd itself, conservatively).
@@ -35,6 +39,11 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
       if (g.feature == "drops") o.scale = std::max(o.scale, 1.0);  // a count: at least one drop
     }
     if (g.feature == "toe" || g.feature == "displacement_at_peak") o.scale = std::max(o.scale, kDisplacementResolution_mm);
+    o.measured_scale = o.scale;
+    if (std::isfinite(g.simulated_sd) && g.simulated_sd > 0) {
+      o.simulator_sd = g.simulated_sd;
+      o.scale = std::hypot(o.measured_scale, o.simulator_sd);
+    }
     if (o.scale > 0) obs.push_back(o);
   }
   return obs;

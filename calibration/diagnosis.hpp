@@ -28,8 +28,10 @@ std::map<std::string, double> curve_feature_values(const Curve& c, const CurveFe
 
 struct Observation {
   std::string test, feature, unit;
-  double measured = 0, scale = 0;
-  bool scale_from_sd = false;  // sd / sqrt(n) of the specimens; else default_cv x |measured|
+  double measured = 0, scale = 0;  // scale: hypot(measured_scale, simulator_sd)
+  bool scale_from_sd = false;  // measured_scale is sd / sqrt(n) of the specimens; else default_cv x |measured|
+  double measured_scale = 0;   // the measured mean's own uncertainty
+  double simulator_sd = 0;     // the simulator's own spread of the feature (0: not measured)
   std::map<std::string, double> correlation;  // r with the same test's other features (the gap map's)
 };
 // The shrinkage of the features' correlation towards none: the misfit weighs a test's residuals
@@ -41,7 +43,9 @@ inline constexpr double kCorrelationShrinkage = 0.3;
 // scale of the toe and the displacement at peak is at least this, mm.
 inline constexpr double kDisplacementResolution_mm = 1e-3;
 // The gap map's rows with a measured value, except the scatter and the diameter exponent (the
-// base runs the nominal specimen only).
+// base runs the nominal specimen only). A row's simulated_sd (the simulator's own spread) adds
+// to its scale in quadrature: the base is one draw of the crack's path, the data the mean of
+// the specimens' own.
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv);
 
 // A simulation of the lab tests with a material effect at `values` (one per parameter, SI).

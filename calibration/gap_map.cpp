@@ -115,8 +115,9 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
       r.test = test;
       r.feature = feature;
       r.unit = unit;
-      r.measured = r.measured_sd = r.simulated = r.rel_error_pct = r.z = NAN;
+      r.measured = r.measured_sd = r.simulated = r.simulated_sd = r.rel_error_pct = r.z = NAN;
       r.simulated = sim_value.at(feature);
+      if (const auto sd = st.feature_sd.find(feature); sd != st.feature_sd.end()) r.simulated_sd = sd->second;
       std::string why_not;
       if (feature == "scatter_cv") {
         const Sample p = sample(peaks);

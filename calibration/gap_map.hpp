@@ -19,6 +19,9 @@ struct SimulatedTest {
   std::string exponent_source;
   // The coefficient of variation of the peak over simulated specimens (NaN: not simulated).
   double peak_cv = 0;
+  // The simulator's own sd of each feature over runs that differ only in the crack's path
+  // (calibration/simulator_spread.hpp); empty: not measured.
+  std::map<std::string, double> feature_sd;
 };
 
 struct GapRow {
@@ -26,6 +29,7 @@ struct GapRow {
   double measured = 0, measured_sd = 0;  // NaN when not measured / no scatter known
   int n = 0;                        // specimens behind the measured value
   double simulated = 0;             // NaN when not simulated
+  double simulated_sd = 0;          // the simulator's own spread of the feature (NaN: not measured)
   double rel_error_pct = 0;         // 100 (simulated - measured) / measured
   double z = 0;                     // (simulated - measured) / measured_sd
   std::string note;                 // why a value is missing, or where it comes from

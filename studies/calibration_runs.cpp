@@ -58,7 +58,9 @@ void check_factor_symbol(const std::string& table, const std::string& symbol) {
                          "lambda, c_crush, E_phloem, n_sigma, k_L, k_T)");
 }
 
-void set_path(toml::table& t, const std::string& dotted, double v) {
+namespace {
+template <class T>
+void set_path_value(toml::table& t, const std::string& dotted, T v) {
   toml::table* cur = &t;
   std::stringstream ss(dotted);
   std::string part;
@@ -70,6 +72,10 @@ void set_path(toml::table& t, const std::string& dotted, double v) {
   }
   cur->insert_or_assign(parts.back(), v);
 }
+}  // namespace
+
+void set_path(toml::table& t, const std::string& dotted, double v) { set_path_value(t, dotted, v); }
+void set_path(toml::table& t, const std::string& dotted, std::int64_t v) { set_path_value(t, dotted, v); }
 
 void write_parameter_file(const std::string& path, const std::string& base_file, const std::map<std::string, double>& values,
                           const std::string& header) {

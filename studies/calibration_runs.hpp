@@ -29,6 +29,7 @@ void set_factor(toml::table& t, const std::string& symbol, double v);
 
 // t[a][b][c] = v for dotted = "a.b.c", creating the tables on the way.
 void set_path(toml::table& t, const std::string& dotted, double v);
+void set_path(toml::table& t, const std::string& dotted, std::int64_t v);
 
 // The [material], [contact] and [bond] tables of a scenario or parameter file, with the
 // factors' values set; written to `path` under a comment header.

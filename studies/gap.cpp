@@ -14,6 +14,7 @@
 #include "calibration/diagnosis.hpp"
 #include "calibration/gap_map.hpp"
 #include "calibration/measured_data.hpp"
+#include "calibration/simulator_spread.hpp"
 #include "stem/lab_registry.hpp"
 
 namespace studies {
@@ -54,6 +55,7 @@ int gap_diagnosis(const GapArgs& a) {
 
   // 1. Where the gap lies.
   const auto curves = read_simulated_curves(sims.front().dir);
+  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_curves(sims), c.features);
   std::map<std::string, calibration::SimulatedTest> simulated;
   for (const auto& [test, curve] : curves) {
     if (!measured.tests.count(test)) continue;
@@ -64,6 +66,7 @@ int gap_diagnosis(const GapArgs& a) {
     s.diameter_exponent = info->size_exponent;
     s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
     s.peak_cv = NAN;  // the nominal specimen only
+    if (const auto sp = spread.find(test); sp != spread.end()) s.feature_sd = sp->second;
     simulated[test] = std::move(s);
   }
   const auto rows = calibration::gap_map(measured, simulated, c.features);
@@ -72,7 +75,8 @@ int gap_diagnosis(const GapArgs& a) {
                             "effect_curves.png", "effects.png"})
     fs::remove(fs::path(out) / stale);
   const std::string header = "Base model: " + c.params + " (scenarios " + c.scenarios + "), simulated in " +
-                             sims.front().dir + ". Measured: " + measured.dir + ".";
+                             sims.front().dir + ". Measured: " + measured.dir + ". The simulator's own spread: " +
+                             spread_description(c) + ".";
   const std::string map_md = write_gap_map(out, rows, header, skipped);
   std::printf("\n%s\nwrote %s/gap_map.csv, gap_map.md\n", map_md.c_str(), out.c_str());
   std::fflush(stdout);

@@ -50,17 +50,18 @@ std::string write_gap_map(const std::string& out, const std::vector<calibration:
   fs::create_directories(out);
   {
     std::ofstream csv(out + "/gap_map.csv");
-    csv << "test,feature,unit,measured,measured_sd,n,simulated,rel_error_pct,z,note\n";
+    csv << "test,feature,unit,measured,measured_sd,n,simulated,simulated_sd,rel_error_pct,z,note\n";
     for (const auto& g : rows)
       csv << g.test << "," << g.feature << "," << g.unit << "," << num(g.measured, "%.6g") << ","
-          << num(g.measured_sd, "%.6g") << "," << g.n << "," << num(g.simulated, "%.6g") << ","
+          << num(g.measured_sd, "%.6g") << "," << g.n << "," << num(g.simulated, "%.6g") << "," << num(g.simulated_sd, "%.4g") << ","
           << num(g.rel_error_pct, "%.4g") << "," << num(g.z, "%.4g") << "," << quoted(g.note) << "\n";
     if (!csv) throw sim::UserError(out + "/gap_map.csv: cannot write");
   }
   std::ostringstream md;
   md << "# stemcut gap: where the gap lies\n\n" << header
      << " z = (simulated - measured) / measured sd (the specimens' sample sd; for the scatter, the sd of a normal "
-        "sample's CV; for the exponent, the fit's standard error).\n\n";
+        "sample's CV; for the exponent, the fit's standard error); sim sd: the simulator's own spread of the feature "
+        "(its runs that differ only in the crack's path), which the diagnosis adds to the measured mean's uncertainty.\n\n";
   std::vector<const calibration::GapRow*> with_z, without_z;
   for (const auto& g : rows) {
     if (std::isfinite(g.z)) with_z.push_back(&g);
@@ -84,11 +85,12 @@ std::string write_gap_map(const std::string& out, const std::vector<calibration:
   for (const auto& g : rows)
     if (std::find(tests.begin(), tests.end(), g.test) == tests.end()) tests.push_back(g.test);
   for (const auto& test : tests) {
-    md << "\n## " << test << "\n\n| feature | measured | sd | n | simulated | error | z | note |\n|---|---|---|---|---|---|---|---|\n";
+    md << "\n## " << test
+       << "\n\n| feature | measured | sd | n | simulated | sim sd | error | z | note |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& g : rows)
       if (g.test == test)
         md << "| " << g.feature << " (" << g.unit << ") | " << num(g.measured) << " | " << num(g.measured_sd) << " | "
-           << g.n << " | " << num(g.simulated) << " | "
+           << g.n << " | " << num(g.simulated) << " | " << num(g.simulated_sd) << " | "
            << (std::isfinite(g.rel_error_pct) ? sim::fmt("%+.1f %%", g.rel_error_pct) : "") << " | "
            << (std::isfinite(g.z) ? sim::fmt("%+.2f", g.z) : "") << " | " << g.note << " |\n";
   }

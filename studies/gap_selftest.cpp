@@ -18,6 +18,7 @@
 #include "studies/gap_setup.hpp"
 #include "calibration/diagnosis.hpp"
 #include "calibration/gap_map.hpp"
+#include "calibration/simulator_spread.hpp"
 #include "calibration/synthetic_data.hpp"
 #include "sim/units.hpp"
 #include "stem/lab_registry.hpp"
@@ -99,6 +100,7 @@ int gap_selftest(const GapSelftestArgs& a) {
   for (const auto& s : sims)
     if (s.id.rfind("truth ", 0) != 0) shared.push_back(s);
   calibration::DiagnosisInput in = diagnosis_input(c, shared, base_values);
+  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_curves(sims), c.features);
 
   fs::create_directories(out);
   std::ofstream csv(out + "/selftest.csv");
@@ -125,8 +127,10 @@ int gap_selftest(const GapSelftestArgs& a) {
     // The diagnosis, blind: the measured set read back as a user's would be.
     const calibration::MeasuredData measured = calibration::read_measured_data(dir, names);
     std::map<std::string, calibration::SimulatedTest> simulated;
-    for (const auto& [test, cu] : in.base)  // the exponent as gap.cpp gives it (not a fitted observation)
-      simulated[test] = {cu.displacement, cu.force, stem::find_lab_test(test)->size_exponent, "", NAN};
+    for (const auto& [test, cu] : in.base) {  // the exponent as gap.cpp gives it (not a fitted observation)
+      simulated[test] = {cu.displacement, cu.force, stem::find_lab_test(test)->size_exponent, "", NAN, {}};
+      if (const auto sp = spread.find(test); sp != spread.end()) simulated[test].feature_sd = sp->second;
+    }
     const auto rows = calibration::gap_map(measured, simulated, c.features);
     calibration::DiagnosisInput ci = in;
     ci.observations = calibration::observations_from_gap_map(rows, c.default_cv);
@@ -187,7 +191,7 @@ int gap_selftest(const GapSelftestArgs& a) {
   md << "# stemcut gap selftest\n\n" << a.cases << " case(s), seed " << a.seed << ", base " << c.params << " (scenarios "
      << c.scenarios << "); " << c.specimens << " specimens per test, specimen scatter " << sim::fmt("%.0f", 100 * c.specimen_cv)
      << " % (force) and " << sim::fmt("%.0f", 100 * c.displacement_cv) << " % (displacement), force noise "
-     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak.\n\n";
+     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c) << ".\n\n";
   md << "- right effect first: " << right << " of " << a.cases << " (target: 9 of 10)\n";
   md << "- magnitude within 25 %: " << magnitude_ok << " of " << magnitude_n << "\n";
   md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n";

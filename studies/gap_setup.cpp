@@ -14,6 +14,7 @@
 #include "physics_fingerprint.hpp"
 #include "scenario/reader.hpp"
 #include "calibration/csv.hpp"
+#include "calibration/simulator_spread.hpp"
 #include "stem/lab_registry.hpp"
 #include "stem/lab_test.hpp"
 
@@ -99,6 +100,41 @@ GapSimulation make_simulation(const GapConfig& c, const std::string& cache, cons
   return s;
 }
 
+// The keys of the strength scatter's Weibull shape (the strength_scatter effect's).
+const std::vector<std::string>& scatter_keys() {
+  return calibration::require_effect("strength_scatter", "the simulator's spread").parameters.front().keys;
+}
+
+struct SpreadSeeds {
+  bool own_scatter = false;  // the base has a Weibull scatter of its own
+  std::int64_t first = 2;    // the first spread run's seed: the one after the base's own
+};
+SpreadSeeds spread_seeds(const toml::table& base) {
+  SpreadSeeds s;
+  for (const auto& key : scatter_keys()) s.own_scatter = s.own_scatter || base.at_path(key).is_number();
+  s.first = base.at_path("bond.scatter_seed").value<std::int64_t>().value_or(1) + 1;
+  return s;
+}
+
+// The simulator's own spread about a parameter set: it again with other seeds of its strength
+// scatter (with a small one where it has none: without scatter the lattice breaks the same way
+// every time, and its one path is all that a single simulation shows).
+std::vector<GapSimulation> spread_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
+                                              const toml::table& p, const std::string& id) {
+  std::vector<GapSimulation> sims;
+  const SpreadSeeds ss = spread_seeds(p);
+  for (int k = 0; k < c.spread_runs; ++k) {
+    toml::table t = p;
+    if (!ss.own_scatter)
+      for (const auto& key : scatter_keys()) set_path(t, key, c.spread_weibull_shape);
+    set_path(t, "bond.scatter_seed", static_cast<std::int64_t>(ss.first + k));
+    GapSimulation s = make_simulation(c, cache, labels, t, id + " " + std::to_string(k + 1), "", {});
+    s.spread = true;
+    sims.push_back(s);
+  }
+  return sims;
+}
+
 std::string level_id(const calibration::EffectInfo& e, const std::vector<double>& values) {
   std::string id = e.name;
   for (size_t k = 0; k < values.size(); ++k)
@@ -132,6 +168,9 @@ GapConfig read_gap_config(const std::string& file) {
   c.default_cv = r.number("effects.default_cv", 0.1, {0, 1, true, false});
   c.checks = r.integer("effects.checks", 1, 0, 5);
   c.grid = r.choice("effects.design", std::string("grid"), {"grid", "one_at_a_time"}) == "grid";
+  c.spread_runs = r.integer("spread.runs", 0, 0, 32);
+  if (c.spread_runs == 1) throw sim::UserError(file + ": spread.runs = 1: a spread needs at least 2 runs (0: not measured)");
+  c.spread_weibull_shape = r.number("spread.weibull_shape", 20, {1, 1e3, false, true});
   for (const auto& t : stem::lab_tests()) {
     const std::string key = std::string("rig.speed.") + t.name;
     c.rig_speed[t.name] = r.quantity(key, sim::Dim::velocity, 15e-3 / 60, scenario::Range::positive());
@@ -210,7 +249,24 @@ std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::strin
       sims.push_back(make_simulation(c, cache, labels, t, level_id(*e, values), e->name, values));
     }
   }
+  for (auto& s : spread_simulations(c, cache, labels, base, "spread")) sims.push_back(s);
   return sims;
+}
+
+std::vector<std::map<std::string, calibration::Curve>> spread_curves(const std::vector<GapSimulation>& sims) {
+  std::vector<std::map<std::string, calibration::Curve>> out;
+  for (const auto& s : sims)
+    if (s.spread) out.push_back(read_simulated_curves(s.dir));
+  return out;
+}
+
+std::string spread_description(const GapConfig& c) {
+  if (c.spread_runs == 0) return "not measured (spread.runs = 0)";
+  const SpreadSeeds ss = spread_seeds(parameter_tables(c.params));
+  return std::to_string(c.spread_runs) + " runs of the base with the strength-scatter seeds " + std::to_string(ss.first) +
+         " to " + std::to_string(ss.first + c.spread_runs - 1) + ", " +
+         (ss.own_scatter ? std::string("the base's own Weibull scatter")
+                         : sim::fmt("a Weibull strength scatter of shape m = %g (the base has none)", c.spread_weibull_shape));
 }
 
 GapSimulation effect_simulation(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
@@ -281,11 +337,12 @@ calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vecto
   return in;
 }
 
-std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
-                                                           const std::string& cache, const std::vector<std::string>& labels,
-                                                           int jobs, const std::string& job_list, const std::string& command,
-                                                           const std::string& tag) {
-  calibration::Diagnosis d = calibration::diagnose(in);
+namespace {
+
+// The simulator's check (docs/gap.md): up to c.checks rounds. False: a job list was written.
+bool check_rounds(const GapConfig& c, calibration::DiagnosisInput& in, calibration::Diagnosis& d, const std::string& cache,
+                  const std::vector<std::string>& labels, int jobs, const std::string& job_list, const std::string& command,
+                  const std::string& tag) {
   for (int round = 1; round <= c.checks; ++round) {
     std::vector<GapSimulation> checks;
     // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
@@ -313,12 +370,24 @@ std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, c
       checks.push_back(effect_simulation(c, cache, labels, e, v, tag + "check " + std::to_string(round) + " " + level_id(e, v)));
     }
     if (checks.empty()) break;
-    if (!run_simulations(c, checks, labels, jobs, job_list, command)) return std::nullopt;
+    if (!run_simulations(c, checks, labels, jobs, job_list, command)) return false;
     for (const auto& s : checks) in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
     d = calibration::diagnose(in);
   }
+  return true;
+}
+
+}  // namespace
+
+std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
+                                                           const std::string& cache, const std::vector<std::string>& labels,
+                                                           int jobs, const std::string& job_list, const std::string& command,
+                                                           const std::string& tag) {
+  calibration::Diagnosis d = calibration::diagnose(in);
+  if (!check_rounds(c, in, d, cache, labels, jobs, job_list, command, tag)) return std::nullopt;
   return d;
 }
+
 
 std::vector<std::string> labels_of(const std::vector<std::string>& names) {
   std::vector<std::string> labels;

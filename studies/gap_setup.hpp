@@ -26,6 +26,11 @@ struct GapConfig {
   bool grid = true;         // effects.design: every combination of the levels (else one parameter at a time)
   double default_cv = 0.1;  // the scale of a measured feature without specimen scatter
   int checks = 1;           // rounds of the simulator's check of the material effects' optima
+  // [spread]: the simulator's own spread (calibration/simulator_spread.hpp): the base run again
+  // `spread_runs` times with other strength-scatter seeds (0: not measured), with the base's own
+  // Weibull shape where it has one, else `spread_weibull_shape`.
+  int spread_runs = 0;
+  double spread_weibull_shape = 20;
   std::map<std::string, double> rig_speed;  // m/s, by test name
   double reference_speed = 0;               // m/s
   // [selftest]
@@ -39,7 +44,8 @@ struct GapSimulation {
   std::string id;      // "base", "anisotropy/strength_ratio=0.025", ...
   std::string dir;
   std::string params;  // dir/parameters.toml
-  std::string effect;  // "" for the base
+  std::string effect;  // "" for the base and the spread runs
+  bool spread = false; // one of the runs of the simulator's own spread
   std::vector<double> values;  // the effect's parameter values (SI)
 };
 
@@ -47,6 +53,11 @@ struct GapSimulation {
 // base and (c.grid) their other combinations; `base_values` gets each material effect's base value per parameter.
 std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
                                             std::map<std::string, std::vector<double>>& base_values);
+// The spread runs of `sims` (plan_simulations' last ones), each run's curves by test name.
+std::vector<std::map<std::string, calibration::Curve>> spread_curves(const std::vector<GapSimulation>& sims);
+// What the spread runs are, in words (for the reports): "4 runs of the base, Weibull m = 20, seeds 2-5".
+std::string spread_description(const GapConfig& c);
+
 // One more simulation: a material effect at `values` (the self-test's truth).
 GapSimulation effect_simulation(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
                                 const calibration::EffectInfo& e, const std::vector<double>& values, const std::string& id);

@@ -3,7 +3,7 @@ add_executable(stemcut_tests
   test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
   test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
-  test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_findings.cpp test_mass_scaling.cpp
+  test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_simulator_spread.cpp test_findings.cpp test_mass_scaling.cpp
   test_spin_rebuild.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_studies stemcut_scenario stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
@@ -76,12 +76,13 @@ set_tests_properties(cli.gap_job_list_runs_and_collects PROPERTIES
 # run twice: the second re-simulates nothing. Then the blind self-test on the same cache, its
 # ten cases (none and each of the nine effects): the right effect first in at least 9 of 10
 # (the issue's target; docs/gap.md), the no-effect case "none", and the files read back.
+# The file measures the simulator's own spread: 21 simulations of the base and the levels, 4 spread runs.
 set(GAP_DIAG ${PROJECT_BINARY_DIR}/test_out/gap_diagnosis)
 add_test(NAME cli.gap_reduced_diagnosis
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_reduced.toml ${GAP_DIAG}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_reduced_diagnosis PROPERTIES FIXTURES_SETUP gap_diagnosis
-  PASS_REGULAR_EXPRESSION "21/21\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
+  PASS_REGULAR_EXPRESSION "25/25\\] .* done.*answer: .*effects.csv.*already done \\(resumed\\).*answer: ")
 add_test(NAME output.gap_diagnosis_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnosis.py ${GAP_DIAG})
 set_tests_properties(output.gap_diagnosis_reads_back PROPERTIES FIXTURES_REQUIRED gap_diagnosis)
 add_test(NAME cli.gap_selftest_reduced

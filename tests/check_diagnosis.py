@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """Reads a `stemcut gap` diagnosis folder as a user would, independently of the C++ code:
+the gap map carries the simulator's own spread of each peak;
 effects.csv has the documented columns, its first row is the answer, every effect of the file's
 library is ranked once by falling evidence, no fit is worse than the base it starts from, the
 answer names an effect that explains the gap (or none / unexplained / a tie of effects), and the
@@ -35,5 +36,11 @@ assert {r["test"] for r in curves if r["curve"] == "base"} == {"three_point_bend
                                                                 "shear_fracture"}
 for png in ("gap_map.png", "effect_curves.png", "effects.png"):
     assert os.path.getsize(os.path.join(out, png)) > 10000, png
+# the simulator's own spread (scenarios/tests/gap_reduced.toml: [spread] runs = 4): every test's
+# peak has one, measured over runs that differ only in their strength scatter's seed
+gap = list(csv.DictReader(open(os.path.join(out, "gap_map.csv"))))
+peaks_sd = {r["test"]: float(r["simulated_sd"]) for r in gap if r["feature"] == "peak" and r["simulated_sd"]}
+assert set(peaks_sd) == {"three_point_bending", "radial_compression", "axial_tension", "shear_fracture"}, peaks_sd
+assert all(0 < sd for sd in peaks_sd.values()), peaks_sd
 print(f"diagnosis read back: answer {answer['effect']}, {len(ranked)} effects ranked, best {ranked[0]['effect']} "
       f"(evidence {ranked[0]['evidence']})")

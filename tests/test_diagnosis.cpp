@@ -43,7 +43,7 @@ void observe(DiagnosisInput& in, const std::map<std::string, Curve>& truth, std:
   for (const auto& [t, c] : truth) d[t] = 6e-3;
   const MeasuredData m = synthetic_measured(truth, d, SyntheticSpec{10, 0.05, 0.03, 0.002}, seed);
   std::map<std::string, SimulatedTest> sim;
-  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN};
+  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN, {}};
   in.observations = observations_from_gap_map(gap_map(m, sim, in.features), in.default_cv);
 }
 

@@ -1,0 +1,28 @@
+#include "calibration/simulator_spread.hpp"
+
+#include <cmath>
+
+#include "calibration/diagnosis.hpp"
+
+namespace calibration {
+
+FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings) {
+  std::map<std::string, std::map<std::string, std::vector<double>>> values;
+  for (const auto& run : runs)
+    for (const auto& [test, curve] : run)
+      for (const auto& [feature, v] : curve_feature_values(curve, settings))
+        if (std::isfinite(v)) values[test][feature].push_back(v);
+  FeatureSpread out;
+  for (const auto& [test, features] : values)
+    for (const auto& [feature, v] : features) {
+      if (v.size() < 2) continue;
+      double mean = 0, ss = 0;
+      for (double x : v) mean += x;
+      mean /= static_cast<double>(v.size());
+      for (double x : v) ss += (x - mean) * (x - mean);
+      out[test][feature] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+    }
+  return out;
+}
+
+}  // namespace calibration

@@ -1,0 +1,62 @@
+// The simulator's own spread (calibration/simulator_spread.hpp) and how the misfit counts it
+// (calibration/diagnosis.hpp, observations_from_gap_map).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "calibration/diagnosis.hpp"
+#include "calibration/simulator_spread.hpp"
+
+using namespace calibration;
+
+namespace {
+// k N/m up to `peak` N at the 300th of 401 points, then 20 % of it.
+Curve brittle(double k, double peak) {
+  Curve c;
+  for (int i = 0; i <= 400; ++i) {
+    c.displacement.push_back(peak / k * i / 300);
+    c.force.push_back(i <= 300 ? peak * i / 300 : 0.2 * peak);
+  }
+  return c;
+}
+}  // namespace
+
+TEST_CASE("the simulator's spread is each feature's sample sd over its runs", "[diagnosis]") {
+  // three runs whose crack went three ways: peaks 1300, 1400, 1350 N on the same slope
+  std::vector<std::map<std::string, Curve>> runs;
+  for (double peak : {1300.0, 1400.0, 1350.0}) runs.push_back({{"radial_compression", brittle(4e6, peak)}});
+  const FeatureSpread s = simulator_spread(runs, {});
+  REQUIRE(s.count("radial_compression"));
+  const auto& f = s.at("radial_compression");
+  CHECK(f.at("peak") == Approx(50.0).epsilon(1e-9));                      // sd of 1300, 1400, 1350
+  CHECK(f.at("residual") == Approx(0.2 * 50.0).epsilon(1e-9));            // 20 % of each peak
+  CHECK(f.at("linear_slope") == Approx(0.0).margin(1e-9 * 4e3));         // N/mm, the same in each
+  CHECK(f.at("displacement_at_peak") == Approx(0.0125).epsilon(1e-6));    // mm, peak / k: 0.325 to 0.35
+  // one run has no spread
+  CHECK(simulator_spread({runs.front()}, {}).empty());
+}
+
+TEST_CASE("the simulator's spread widens a feature's scale in quadrature", "[diagnosis]") {
+  GapRow rough, smooth;
+  for (GapRow* r : {&rough, &smooth}) {
+    r->test = "radial_compression";
+    r->unit = "N";
+    r->measured = 400;
+    r->measured_sd = 4 * std::sqrt(10.0);  // the mean of 10 specimens known to 4 N
+    r->n = 10;
+    r->simulated = 420;
+  }
+  rough.feature = "peak";
+  rough.simulated_sd = 3;
+  smooth.feature = "residual";
+  smooth.simulated_sd = NAN;  // not measured
+  const auto obs = observations_from_gap_map({rough, smooth}, 0.1);
+  REQUIRE(obs.size() == 2);
+  CHECK(obs[0].measured_scale == Approx(4.0));
+  CHECK(obs[0].simulator_sd == 3.0);
+  CHECK(obs[0].scale == Approx(5.0));
+  CHECK(obs[1].scale == Approx(4.0));
+  CHECK(obs[1].simulator_sd == 0.0);
+  // the misfit of a 20 N residual: (20 / 5)^2 on the rough feature, not (20 / 4)^2
+  const Prediction p{{"radial_compression", {{"peak", 420.0}, {"residual", 400.0}}}};
+  CHECK(misfit(p, {obs[0]}) == Approx(16.0));
+}
