@@ -128,7 +128,9 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         } else {
           why_not = summary ? "published as a mean only" : "fewer than 3 specimens";
         }
-        if (!std::isfinite(r.simulated)) r.note = "not simulated: the base runs the nominal specimen only";
+        r.note = std::isfinite(r.simulated)
+                     ? "simulated: the peaks' CV over the base and its spread runs (the base's own strength scatter, other seeds)"
+                     : "not simulated: the base has no strength scatter of its own, or no spread runs";
       } else if (feature == "diameter_exponent") {
         const PowerFit fit = fit_power_law(diameters, peaks);
         if (std::isfinite(fit.exponent)) {

@@ -1,5 +1,6 @@
 #include "calibration/simulator_spread.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "calibration/diagnosis.hpp"
@@ -23,6 +24,21 @@ FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& 
       out[test][feature] = std::sqrt(ss / static_cast<double>(v.size() - 1));
     }
   return out;
+}
+
+double peak_cv(const std::vector<Curve>& curves) {
+  std::vector<double> peaks;
+  for (const auto& c : curves) {
+    double p = -INFINITY;
+    for (double f : c.force) p = std::max(p, f);
+    if (std::isfinite(p)) peaks.push_back(p);
+  }
+  if (peaks.size() < 2) return NAN;
+  double mean = 0, ss = 0;
+  for (double p : peaks) mean += p;
+  mean /= static_cast<double>(peaks.size());
+  for (double p : peaks) ss += (p - mean) * (p - mean);
+  return std::sqrt(ss / static_cast<double>(peaks.size() - 1)) / mean;
 }
 
 }  // namespace calibration

@@ -22,5 +22,10 @@ using FeatureSpread = std::map<std::string, std::map<std::string, double>>;
 // `runs`: each run's curves by test name (at least two runs for any spread).
 FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings);
 
+// The coefficient of variation of the curves' peaks (sample sd / mean); NaN for fewer than 2.
+// Where the runs are the base model's own specimens (its own Weibull scatter, other seeds), this
+// is the model's specimen scatter, the gap map's simulated scatter_cv.
+double peak_cv(const std::vector<Curve>& curves);
+
 
 }  // namespace calibration

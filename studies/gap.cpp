@@ -65,7 +65,13 @@ int gap_diagnosis(const GapArgs& a) {
     s.force = curve.force;
     s.diameter_exponent = info->size_exponent;
     s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
-    s.peak_cv = NAN;  // the nominal specimen only
+    s.peak_cv = NAN;  // the nominal specimen only, unless the spread runs are the model's own specimens
+    if (spread_is_own_scatter(c)) {
+      std::vector<calibration::Curve> specimens = {calibration::Curve{curve.displacement, curve.force}};
+      for (const auto& run : spread_curves(sims))
+        if (run.count(test)) specimens.push_back(run.at(test));
+      s.peak_cv = calibration::peak_cv(specimens);
+    }
     if (const auto sp = spread.find(test); sp != spread.end()) s.feature_sd = sp->second;
     simulated[test] = std::move(s);
   }

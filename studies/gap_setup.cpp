@@ -260,6 +260,10 @@ std::vector<std::map<std::string, calibration::Curve>> spread_curves(const std::
   return out;
 }
 
+bool spread_is_own_scatter(const GapConfig& c) {
+  return c.spread_runs > 0 && spread_seeds(parameter_tables(c.params)).own_scatter;
+}
+
 std::string spread_description(const GapConfig& c) {
   if (c.spread_runs == 0) return "not measured (spread.runs = 0)";
   const SpreadSeeds ss = spread_seeds(parameter_tables(c.params));

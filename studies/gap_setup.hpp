@@ -55,6 +55,9 @@ std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::strin
                                             std::map<std::string, std::vector<double>>& base_values);
 // The spread runs of `sims` (plan_simulations' last ones), each run's curves by test name.
 std::vector<std::map<std::string, calibration::Curve>> spread_curves(const std::vector<GapSimulation>& sims);
+// True when the spread runs are the base model's own specimens: the base has a Weibull strength
+// scatter of its own, and the runs differ from it only in the seed.
+bool spread_is_own_scatter(const GapConfig& c);
 // What the spread runs are, in words (for the reports): "4 runs of the base, Weibull m = 20, seeds 2-5".
 std::string spread_description(const GapConfig& c);
 

@@ -60,3 +60,10 @@ TEST_CASE("the simulator's spread widens a feature's scale in quadrature", "[dia
   const Prediction p{{"radial_compression", {{"peak", 420.0}, {"residual", 400.0}}}};
   CHECK(misfit(p, {obs[0]}) == Approx(16.0));
 }
+
+TEST_CASE("the model's specimen scatter is its runs' peak CV", "[diagnosis]") {
+  // peaks 90, 100, 110 N: sd 10, mean 100
+  const double cv = peak_cv({brittle(1e5, 90), brittle(1e5, 100), brittle(1e5, 110)});
+  CHECK(cv == Approx(0.1).epsilon(1e-12));
+  CHECK(std::isnan(peak_cv({brittle(1e5, 90)})));
+}
