@@ -341,12 +341,11 @@ calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vecto
   return in;
 }
 
-namespace {
-
-// The simulator's check (docs/gap.md): up to c.checks rounds. False: a job list was written.
-bool check_rounds(const GapConfig& c, calibration::DiagnosisInput& in, calibration::Diagnosis& d, const std::string& cache,
-                  const std::vector<std::string>& labels, int jobs, const std::string& job_list, const std::string& command,
-                  const std::string& tag) {
+std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
+                                                           const std::string& cache, const std::vector<std::string>& labels,
+                                                           int jobs, const std::string& job_list, const std::string& command,
+                                                           const std::string& tag) {
+  calibration::Diagnosis d = calibration::diagnose(in);
   for (int round = 1; round <= c.checks; ++round) {
     std::vector<GapSimulation> checks;
     // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
@@ -374,24 +373,12 @@ bool check_rounds(const GapConfig& c, calibration::DiagnosisInput& in, calibrati
       checks.push_back(effect_simulation(c, cache, labels, e, v, tag + "check " + std::to_string(round) + " " + level_id(e, v)));
     }
     if (checks.empty()) break;
-    if (!run_simulations(c, checks, labels, jobs, job_list, command)) return false;
+    if (!run_simulations(c, checks, labels, jobs, job_list, command)) return std::nullopt;
     for (const auto& s : checks) in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
     d = calibration::diagnose(in);
   }
-  return true;
-}
-
-}  // namespace
-
-std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, calibration::DiagnosisInput& in,
-                                                           const std::string& cache, const std::vector<std::string>& labels,
-                                                           int jobs, const std::string& job_list, const std::string& command,
-                                                           const std::string& tag) {
-  calibration::Diagnosis d = calibration::diagnose(in);
-  if (!check_rounds(c, in, d, cache, labels, jobs, job_list, command, tag)) return std::nullopt;
   return d;
 }
-
 
 std::vector<std::string> labels_of(const std::vector<std::string>& names) {
   std::vector<std::string> labels;

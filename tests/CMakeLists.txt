@@ -96,6 +96,11 @@ add_test(NAME cli.gap_unknown_effect_is_one_clear_error
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024
           --out ${PROJECT_BINARY_DIR}/test_out/gap_bad_effect --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad_effect/cache
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.gap_spread_of_one_run_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_spread_one_run.toml: spread.runs = 1: a spread needs at least 2 runs"
+          ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_spread_one_run.toml --measured scenarios/measured/cao2024
+          --out ${PROJECT_BINARY_DIR}/test_out/gap_bad_spread --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad_spread/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gap_unknown_test_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "measured_unknown_test/specimens.csv:3: column 'test': 'three_point_bend' is not a test"
           ${PROJECT_BINARY_DIR}/stemcut gap scenarios/tests/gap_reduced.toml --measured ${CMAKE_CURRENT_SOURCE_DIR}/data/measured_unknown_test
