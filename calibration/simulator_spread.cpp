@@ -7,6 +7,18 @@
 
 namespace calibration {
 
+namespace {
+// The sample sd of v (n - 1 in the denominator), and its mean; v has at least 2 values.
+double sample_sd(const std::vector<double>& v, double& mean) {
+  mean = 0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+}  // namespace
+
 FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings) {
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   for (const auto& run : runs)
@@ -17,11 +29,8 @@ FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& 
   for (const auto& [test, features] : values)
     for (const auto& [feature, v] : features) {
       if (v.size() < 2) continue;
-      double mean = 0, ss = 0;
-      for (double x : v) mean += x;
-      mean /= static_cast<double>(v.size());
-      for (double x : v) ss += (x - mean) * (x - mean);
-      out[test][feature] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+      double mean = 0;
+      out[test][feature] = sample_sd(v, mean);
     }
   return out;
 }
@@ -34,11 +43,9 @@ double peak_cv(const std::vector<Curve>& curves) {
     if (std::isfinite(p)) peaks.push_back(p);
   }
   if (peaks.size() < 2) return NAN;
-  double mean = 0, ss = 0;
-  for (double p : peaks) mean += p;
-  mean /= static_cast<double>(peaks.size());
-  for (double p : peaks) ss += (p - mean) * (p - mean);
-  return std::sqrt(ss / static_cast<double>(peaks.size() - 1)) / mean;
+  double mean = 0;
+  const double sd = sample_sd(peaks, mean);
+  return sd / mean;
 }
 
 }  // namespace calibration

@@ -27,5 +27,4 @@ FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& 
 // is the model's specimen scatter, the gap map's simulated scatter_cv.
 double peak_cv(const std::vector<Curve>& curves);
 
-
 }  // namespace calibration

@@ -55,7 +55,8 @@ int gap_diagnosis(const GapArgs& a) {
 
   // 1. Where the gap lies.
   const auto curves = read_simulated_curves(sims.front().dir);
-  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_curves(sims), c.features);
+  const auto spread_runs = spread_curves(sims);
+  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_runs, c.features);
   std::map<std::string, calibration::SimulatedTest> simulated;
   for (const auto& [test, curve] : curves) {
     if (!measured.tests.count(test)) continue;
@@ -68,7 +69,7 @@ int gap_diagnosis(const GapArgs& a) {
     s.peak_cv = NAN;  // the nominal specimen only, unless the spread runs are the model's own specimens
     if (spread_is_own_scatter(c)) {
       std::vector<calibration::Curve> specimens = {calibration::Curve{curve.displacement, curve.force}};
-      for (const auto& run : spread_curves(sims))
+      for (const auto& run : spread_runs)
         if (run.count(test)) specimens.push_back(run.at(test));
       s.peak_cv = calibration::peak_cv(specimens);
     }

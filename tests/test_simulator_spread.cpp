@@ -2,6 +2,7 @@
 // (calibration/diagnosis.hpp, observations_from_gap_map).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 
 #include "calibration/diagnosis.hpp"
 #include "calibration/simulator_spread.hpp"
@@ -36,19 +37,20 @@ TEST_CASE("the simulator's spread is each feature's sample sd over its runs", "[
 }
 
 TEST_CASE("the simulator's spread widens a feature's scale in quadrature", "[diagnosis]") {
-  GapRow rough, smooth;
-  for (GapRow* r : {&rough, &smooth}) {
-    r->test = "radial_compression";
-    r->unit = "N";
-    r->measured = 400;
-    r->measured_sd = 4 * std::sqrt(10.0);  // the mean of 10 specimens known to 4 N
-    r->n = 10;
-    r->simulated = 420;
-  }
-  rough.feature = "peak";
-  rough.simulated_sd = 3;
-  smooth.feature = "residual";
-  smooth.simulated_sd = NAN;  // not measured
+  // the mean of 10 specimens known to 4 N, the simulation 20 N off
+  auto row = [](const char* feature, double simulated_sd) {
+    GapRow r;
+    r.test = "radial_compression";
+    r.feature = feature;
+    r.unit = std::string("N");  // not = "N": g++ 12 warns falsely (-Wrestrict) on a one-character assign
+    r.measured = 400;
+    r.measured_sd = 4 * std::sqrt(10.0);
+    r.n = 10;
+    r.simulated = 420;
+    r.simulated_sd = simulated_sd;
+    return r;
+  };
+  const GapRow rough = row("peak", 3), smooth = row("residual", NAN);  // smooth: its spread not measured
   const auto obs = observations_from_gap_map({rough, smooth}, 0.1);
   REQUIRE(obs.size() == 2);
   CHECK(obs[0].measured_scale == Approx(4.0));
