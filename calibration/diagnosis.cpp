@@ -41,7 +41,16 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
     if (g.feature == "toe" || g.feature == "displacement_at_peak") o.scale = std::max(o.scale, kDisplacementResolution_mm);
     o.measured_scale = o.scale;
     if (std::isfinite(g.simulated_sd) && g.simulated_sd > 0) {
-      o.simulator_sd = g.simulated_sd;
+      // The spread was measured about the base. A size (a force, a slope, an energy, a
+      // displacement at peak) spreads in proportion to itself: a base whose peak is 16 times the
+      // data's spreads 16 times as much in newtons, and near the data as much in per cent. So it
+      // is carried to the measured value as a coefficient of variation, where the base's value
+      // is resolved from zero (more than twice its spread); the toe and the count of drops are
+      // not sizes and keep their spread as measured.
+      double sd = g.simulated_sd;
+      if (g.feature != "toe" && g.feature != "drops" && std::isfinite(g.simulated) && std::abs(g.simulated) > 2 * sd)
+        sd *= std::abs(g.measured) / std::abs(g.simulated);
+      o.simulator_sd = sd;
       o.scale = std::hypot(o.measured_scale, o.simulator_sd);
     }
     if (o.scale > 0) obs.push_back(o);

@@ -31,7 +31,7 @@ struct Observation {
   double measured = 0, scale = 0;  // scale: hypot(measured_scale, simulator_sd)
   bool scale_from_sd = false;  // measured_scale is sd / sqrt(n) of the specimens; else default_cv x |measured|
   double measured_scale = 0;   // the measured mean's own uncertainty
-  double simulator_sd = 0;     // the simulator's own spread of the feature (0: not measured)
+  double simulator_sd = 0;     // the simulator's own spread of the feature at the measured value (0: not measured)
   std::map<std::string, double> correlation;  // r with the same test's other features (the gap map's)
 };
 // The shrinkage of the features' correlation towards none: the misfit weighs a test's residuals
@@ -45,7 +45,8 @@ inline constexpr double kDisplacementResolution_mm = 1e-3;
 // The gap map's rows with a measured value, except the scatter and the diameter exponent (the
 // base runs the nominal specimen only). A row's simulated_sd (the simulator's own spread) adds
 // to its scale in quadrature: the base is one draw of the crack's path, the data the mean of
-// the specimens' own.
+// the specimens' own. A size's spread is carried from the base's value to the measured one as a
+// coefficient of variation (where the base's value exceeds twice its spread).
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv);
 
 // A simulation of the lab tests with a material effect at `values` (one per parameter, SI).

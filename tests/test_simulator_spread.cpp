@@ -36,9 +36,9 @@ TEST_CASE("the simulator's spread is each feature's sample sd over its runs", "[
   CHECK(simulator_spread({runs.front()}, {}).empty());
 }
 
-TEST_CASE("the simulator's spread widens a feature's scale in quadrature", "[diagnosis]") {
-  // the mean of 10 specimens known to 4 N, the simulation 20 N off
-  auto row = [](const char* feature, double simulated_sd) {
+TEST_CASE("the simulator's spread widens a feature's scale in quadrature, carried to the data as a CV", "[diagnosis]") {
+  // the mean of 10 specimens known to 4 N
+  auto row = [](const char* feature, double simulated, double simulated_sd) {
     GapRow r;
     r.test = "radial_compression";
     r.feature = feature;
@@ -46,20 +46,24 @@ TEST_CASE("the simulator's spread widens a feature's scale in quadrature", "[dia
     r.measured = 400;
     r.measured_sd = 4 * std::sqrt(10.0);
     r.n = 10;
-    r.simulated = 420;
+    r.simulated = simulated;
     r.simulated_sd = simulated_sd;
     return r;
   };
-  const GapRow rough = row("peak", 3), smooth = row("residual", NAN);  // smooth: its spread not measured
-  const auto obs = observations_from_gap_map({rough, smooth}, 0.1);
-  REQUIRE(obs.size() == 2);
+  // a base twice the data's size spreads 6 N there, 3 N (the same 0.75 %) at the data
+  const GapRow rough = row("peak", 800, 6), smooth = row("residual", 420, NAN), near_zero = row("energy_to_peak", 5, 3),
+               toe = row("toe", 800, 6);
+  const auto obs = observations_from_gap_map({rough, smooth, near_zero, toe}, 0.1);
+  REQUIRE(obs.size() == 4);
   CHECK(obs[0].measured_scale == Approx(4.0));
-  CHECK(obs[0].simulator_sd == 3.0);
+  CHECK(obs[0].simulator_sd == Approx(3.0));
   CHECK(obs[0].scale == Approx(5.0));
-  CHECK(obs[1].scale == Approx(4.0));
+  CHECK(obs[1].scale == Approx(4.0));  // its spread not measured
   CHECK(obs[1].simulator_sd == 0.0);
+  CHECK(obs[2].simulator_sd == Approx(3.0));  // the base's value not resolved from zero: as measured
+  CHECK(obs[3].simulator_sd == Approx(6.0));  // the toe is not a size: as measured
   // the misfit of a 20 N residual: (20 / 5)^2 on the rough feature, not (20 / 4)^2
-  const Prediction p{{"radial_compression", {{"peak", 420.0}, {"residual", 400.0}}}};
+  const Prediction p{{"radial_compression", {{"peak", 420.0}}}};
   CHECK(misfit(p, {obs[0]}) == Approx(16.0));
 }
 
