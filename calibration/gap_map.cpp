@@ -6,30 +6,6 @@
 
 namespace calibration {
 
-namespace {
-
-struct Sample {
-  double mean = NAN, sd = NAN;
-  int n = 0;
-};
-
-Sample sample(const std::vector<double>& v) {
-  Sample s;
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  double sum = 0;
-  for (double x : v) sum += x;
-  s.mean = sum / s.n;
-  if (s.n >= 2) {
-    double ss = 0;
-    for (double x : v) ss += (x - s.mean) * (x - s.mean);
-    s.sd = std::sqrt(ss / (s.n - 1));
-  }
-  return s;
-}
-
-}  // namespace
-
 const std::vector<std::pair<std::string, std::string>>& gap_features() {
   static const std::vector<std::pair<std::string, std::string>> f = {
       {"toe", "mm"},           {"initial_slope", "N/mm"}, {"linear_slope", "N/mm"}, {"peak", "N"},

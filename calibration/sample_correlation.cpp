@@ -5,6 +5,21 @@
 
 namespace calibration {
 
+Sample sample(const std::vector<double>& v) {
+  Sample s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / s.n;
+  if (s.n >= 2) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / (s.n - 1));
+  }
+  return s;
+}
+
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   const size_t n = a.size();
   if (b.size() != n || n < 3) return std::numeric_limits<double>::quiet_NaN();

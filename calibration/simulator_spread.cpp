@@ -4,20 +4,9 @@
 #include <cmath>
 
 #include "calibration/diagnosis.hpp"
+#include "calibration/sample_correlation.hpp"
 
 namespace calibration {
-
-namespace {
-// The sample sd of v (n - 1 in the denominator), and its mean; v has at least 2 values.
-double sample_sd(const std::vector<double>& v, double& mean) {
-  mean = 0;
-  for (double x : v) mean += x;
-  mean /= static_cast<double>(v.size());
-  double ss = 0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-}  // namespace
 
 FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings) {
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
@@ -27,11 +16,8 @@ FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& 
         if (std::isfinite(v)) values[test][feature].push_back(v);
   FeatureSpread out;
   for (const auto& [test, features] : values)
-    for (const auto& [feature, v] : features) {
-      if (v.size() < 2) continue;
-      double mean = 0;
-      out[test][feature] = sample_sd(v, mean);
-    }
+    for (const auto& [feature, v] : features)
+      if (v.size() >= 2) out[test][feature] = sample(v).sd;
   return out;
 }
 
@@ -43,9 +29,8 @@ double peak_cv(const std::vector<Curve>& curves) {
     if (std::isfinite(p)) peaks.push_back(p);
   }
   if (peaks.size() < 2) return NAN;
-  double mean = 0;
-  const double sd = sample_sd(peaks, mean);
-  return sd / mean;
+  const Sample s = sample(peaks);
+  return s.sd / s.mean;
 }
 
 }  // namespace calibration

@@ -56,6 +56,7 @@ int gap_diagnosis(const GapArgs& a) {
   // 1. Where the gap lies.
   const auto curves = read_simulated_curves(sims.front().dir);
   const auto spread_runs = spread_curves(sims);
+  const bool runs_are_specimens = spread_is_own_scatter(c);
   const calibration::FeatureSpread spread = calibration::simulator_spread(spread_runs, c.features);
   std::map<std::string, calibration::SimulatedTest> simulated;
   for (const auto& [test, curve] : curves) {
@@ -67,7 +68,7 @@ int gap_diagnosis(const GapArgs& a) {
     s.diameter_exponent = info->size_exponent;
     s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
     s.peak_cv = NAN;  // the nominal specimen only, unless the spread runs are the model's own specimens
-    if (spread_is_own_scatter(c)) {
+    if (runs_are_specimens) {
       std::vector<calibration::Curve> specimens = {calibration::Curve{curve.displacement, curve.force}};
       for (const auto& run : spread_runs)
         if (run.count(test)) specimens.push_back(run.at(test));
