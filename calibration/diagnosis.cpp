@@ -53,6 +53,12 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
       o.simulator_sd = sd;
       o.scale = std::hypot(o.measured_scale, o.simulator_sd);
     }
+    if (std::isfinite(g.base_draw) && std::isfinite(g.simulated)) {
+      if (g.feature != "toe" && g.feature != "drops" && std::abs(g.base_draw) > 0)
+        o.draw_factor = g.simulated / g.base_draw;
+      else
+        o.draw_offset = g.simulated - g.base_draw;
+    }
     if (o.scale > 0) obs.push_back(o);
   }
   return obs;
@@ -69,7 +75,7 @@ double misfit(const Prediction& p, const std::vector<Observation>& obs) {
       if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
     // A feature the prediction lacks (no linear phase found, say) counts as 3 sd off: a
     // model that loses a measured feature is penalised, not excused.
-    z[i] = std::isfinite(v) ? (v - o.measured) / o.scale : 3.0;
+    z[i] = std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
     by_test[o.test].push_back(static_cast<int>(i));
   }
   double J = 0;

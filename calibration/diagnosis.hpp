@@ -32,6 +32,11 @@ struct Observation {
   bool scale_from_sd = false;  // measured_scale is sd / sqrt(n) of the specimens; else default_cv x |measured|
   double measured_scale = 0;   // the measured mean's own uncertainty
   double simulator_sd = 0;     // the simulator's own spread of the feature at the measured value (0: not measured)
+  // From a prediction (of the base run's draw, or of an effect's level simulated with the same
+  // seed) to the model's mean: v * draw_factor + draw_offset (1 and 0 where the base has no
+  // scatter of its own). The levels share the base's seed, so an effect's change is measured
+  // on one crack path and carried to the mean over the draws.
+  double draw_factor = 1, draw_offset = 0;
   std::map<std::string, double> correlation;  // r with the same test's other features (the gap map's)
 };
 // The shrinkage of the features' correlation towards none: the misfit weighs a test's residuals
@@ -46,7 +51,9 @@ inline constexpr double kDisplacementResolution_mm = 1e-3;
 // base runs the nominal specimen only). A row's simulated_sd (the simulator's own spread) adds
 // to its scale in quadrature: the base is one draw of the crack's path, the data the mean of
 // the specimens' own. A size's spread is carried from the base's value to the measured one as a
-// coefficient of variation (where the base's value exceeds twice its spread).
+// coefficient of variation (where the base's value exceeds twice its spread). Where the gap map's
+// `simulated` is the model's mean over draws, the observation carries the step from the base's
+// draw to that mean: as a factor for a size, as an offset for the toe and the drops.
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv);
 
 // A simulation of the lab tests with a material effect at `values` (one per parameter, SI).

@@ -1,6 +1,7 @@
 #include "calibration/gap_map.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "calibration/sample_correlation.hpp"
 
@@ -91,8 +92,12 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
       r.test = test;
       r.feature = feature;
       r.unit = unit;
-      r.measured = r.measured_sd = r.simulated = r.simulated_sd = r.rel_error_pct = r.z = NAN;
+      r.measured = r.measured_sd = r.simulated = r.simulated_sd = r.base_draw = r.rel_error_pct = r.z = NAN;
       r.simulated = sim_value.at(feature);
+      if (const auto m = st.feature_mean.find(feature); m != st.feature_mean.end() && std::isfinite(r.simulated)) {
+        r.base_draw = r.simulated;
+        r.simulated = m->second;
+      }
       if (const auto sd = st.feature_sd.find(feature); sd != st.feature_sd.end()) r.simulated_sd = sd->second;
       std::string why_not;
       if (feature == "scatter_cv") {
@@ -129,6 +134,12 @@ std::vector<GapRow> gap_map(const MeasuredData& measured, const std::map<std::st
         if (!std::isfinite(r.simulated)) r.note = "not found on the simulated curve";
       }
       if (!why_not.empty()) r.note = why_not + (r.note.empty() ? "" : "; " + r.note);
+      if (std::isfinite(r.base_draw)) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "simulated: the model's mean over its strength scatter's draws (the base run: %.4g)",
+                      r.base_draw);
+        r.note += (r.note.empty() ? "" : "; ") + std::string(buf);
+      }
       for (const auto& [other, unit2] : gap_features()) {
         (void)unit2;
         if (other == feature) continue;

@@ -2,6 +2,7 @@
 // Where the gap lies (docs/gap.md, "1. Where the gap lies"): each test's curve features,
 // measured against simulated, as a relative error and as z = (simulated - measured) / the
 // measured specimen scatter. Pure: measured data and simulated curves in, rows out.
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct SimulatedTest {
   // The simulator's own sd of each feature over runs that differ only in the crack's path
   // (calibration/simulator_spread.hpp); empty: not measured.
   std::map<std::string, double> feature_sd;
+  // The model's mean of each feature over draws of its own strength scatter (the base among
+  // them; calibration/simulator_spread.hpp); empty: the nominal curve's values are the model's.
+  std::map<std::string, double> feature_mean;
 };
 
 struct GapRow {
@@ -30,6 +34,7 @@ struct GapRow {
   int n = 0;                        // specimens behind the measured value
   double simulated = 0;             // NaN when not simulated
   double simulated_sd = 0;          // the simulator's own spread of the feature (NaN: not measured)
+  double base_draw = NAN;           // where `simulated` is the model's mean over draws: the base run's own value (else NaN)
   double rel_error_pct = 0;         // 100 (simulated - measured) / measured
   double z = 0;                     // (simulated - measured) / measured_sd
   std::string note;                 // why a value is missing, or where it comes from

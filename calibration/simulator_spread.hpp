@@ -22,6 +22,12 @@ using FeatureSpread = std::map<std::string, std::map<std::string, double>>;
 // `runs`: each run's curves by test name (at least two runs for any spread).
 FeatureSpread simulator_spread(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings);
 
+// test -> feature -> the mean over the runs. Where the runs are draws of the base model's own
+// strength scatter (the base among them), this is the model's mean, which the measured mean of
+// real specimens (each its own draw) estimates; the base run alone is one draw of it.
+using FeatureMean = std::map<std::string, std::map<std::string, double>>;
+FeatureMean simulator_mean(const std::vector<std::map<std::string, Curve>>& runs, const CurveFeatureSettings& settings);
+
 // The coefficient of variation of the curves' peaks (sample sd / mean); NaN for fewer than 2.
 // Where the runs are the base model's own specimens (its own Weibull scatter, other seeds), this
 // is the model's specimen scatter, the gap map's simulated scatter_cv.

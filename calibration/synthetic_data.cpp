@@ -12,17 +12,20 @@ namespace calibration {
 
 namespace fs = std::filesystem;
 
-MeasuredData synthetic_measured(const std::map<std::string, Curve>& truth, const std::map<std::string, double>& diameter,
-                                const SyntheticSpec& spec, std::uint64_t seed) {
+MeasuredData synthetic_measured(const std::vector<std::map<std::string, Curve>>& draws,
+                                const std::map<std::string, double>& diameter, const SyntheticSpec& spec, std::uint64_t seed) {
+  if (draws.empty()) throw sim::UserError("synthetic_measured: no true curves");
   MeasuredData m;
   m.dir = "(synthetic)";
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
-  for (const auto& [test, c] : truth) {
-    double peak = 0;
-    for (double f : c.force) peak = std::max(peak, f);
+  for (const auto& [test, first] : draws.front()) {
+    (void)first;
     auto& rows = m.tests[test];
     for (int s = 0; s < spec.specimens; ++s) {
+      const Curve& c = draws[s % draws.size()].at(test);
+      double peak = 0;
+      for (double f : c.force) peak = std::max(peak, f);
       MeasuredSpecimen sp;
       sp.id = std::to_string(s + 1);
       sp.line = s + 2;

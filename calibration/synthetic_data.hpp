@@ -19,9 +19,10 @@ struct SyntheticSpec {
   double noise = 0.005;           // sd of the force noise, as a fraction of the true peak
 };
 
-// truth and diameter (m) by test name.
-MeasuredData synthetic_measured(const std::map<std::string, Curve>& truth, const std::map<std::string, double>& diameter,
-                                const SyntheticSpec& spec, std::uint64_t seed);
+// truth and diameter (m) by test name; `draws`: the true curves of one or more true stems (the
+// model's draws of its strength scatter), specimen i scaled from draw i mod draws.size().
+MeasuredData synthetic_measured(const std::vector<std::map<std::string, Curve>>& draws,
+                                const std::map<std::string, double>& diameter, const SyntheticSpec& spec, std::uint64_t seed);
 
 // Writes data in the one format read_measured_data reads: dir/specimens.csv (peak and diameter;
 // slope and displacement at peak where given) and dir/curves/<test>/<specimen>.csv.

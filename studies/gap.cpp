@@ -55,28 +55,8 @@ int gap_diagnosis(const GapArgs& a) {
 
   // 1. Where the gap lies.
   const auto curves = read_simulated_curves(sims.front().dir);
-  const auto spread_runs = spread_curves(sims);
-  const bool runs_are_specimens = spread_is_own_scatter(c);
-  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_runs, c.features);
-  std::map<std::string, calibration::SimulatedTest> simulated;
-  for (const auto& [test, curve] : curves) {
-    if (!measured.tests.count(test)) continue;
-    const stem::LabTestInfo* info = stem::find_lab_test(test);
-    calibration::SimulatedTest s;
-    s.displacement = curve.displacement;
-    s.force = curve.force;
-    s.diameter_exponent = info->size_exponent;
-    s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
-    s.peak_cv = NAN;  // the nominal specimen only, unless the spread runs are the model's own specimens
-    if (runs_are_specimens) {
-      std::vector<calibration::Curve> specimens = {calibration::Curve{curve.displacement, curve.force}};
-      for (const auto& run : spread_runs)
-        if (run.count(test)) specimens.push_back(run.at(test));
-      s.peak_cv = calibration::peak_cv(specimens);
-    }
-    if (const auto sp = spread.find(test); sp != spread.end()) s.feature_sd = sp->second;
-    simulated[test] = std::move(s);
-  }
+  std::map<std::string, calibration::SimulatedTest> simulated = simulated_tests(c, curves, spread_curves(sims));
+  for (auto it = simulated.begin(); it != simulated.end();) it = measured.tests.count(it->first) ? std::next(it) : simulated.erase(it);
   const auto rows = calibration::gap_map(measured, simulated, c.features);
   fs::create_directories(out);
   for (const char* stale : {"gap_map.csv", "gap_map.md", "gap_map.png", "effects.csv", "diagnosis.md", "effect_curves.csv",

@@ -2,7 +2,8 @@
 // measured sets made by the simulator itself, each with one effect of the file's library (or
 // none: the first case) switched on at a magnitude drawn from its prior, with specimen scatter
 // and measurement noise; the diagnosis runs on each without being told which. The effect levels
-// are simulated once for all cases; a material effect's truth is one more simulation per case.
+// are simulated once for all cases; each case's true stem is one more simulation, a draw of the
+// simulator's spread that no diagnosis simulation is (truth_simulation).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +33,7 @@ namespace {
 struct Case {
   const calibration::EffectInfo* truth = nullptr;  // nullptr: none
   std::vector<double> values;                       // SI, one per parameter (per-test effects: the same for every test)
-  int sim = -1;                                     // index of its truth simulation (material effects)
+  std::vector<int> sims;                            // indices of its true stems' simulations (truth_simulations)
 };
 
 // The specimen's nominal diameter from its scenario (stem.diameter, or the dog-bone's neck).
@@ -77,18 +78,20 @@ int gap_selftest(const GapSelftestArgs& a) {
   std::map<std::string, std::vector<double>> base_values;
   auto sims = plan_simulations(c, cache, labels, base_values);
   std::vector<Case> cases(a.cases);
-  for (int k = 1; k < a.cases; ++k) {
+  for (int k = 0; k < a.cases; ++k) {
     Case& cs = cases[k];
-    cs.truth = order[(k - 1) % order.size()];
-    for (const auto& ep : cs.truth->parameters) {
-      const double lo = calibration::to_coordinate(ep.coordinate, ep.prior_lo),
-                   hi = calibration::to_coordinate(ep.coordinate, ep.prior_hi);
-      cs.values.push_back(calibration::from_coordinate(ep.coordinate, lo + (hi - lo) * u01(rng)));
+    if (k > 0) {
+      cs.truth = order[(k - 1) % order.size()];
+      for (const auto& ep : cs.truth->parameters) {
+        const double lo = calibration::to_coordinate(ep.coordinate, ep.prior_lo),
+                     hi = calibration::to_coordinate(ep.coordinate, ep.prior_hi);
+        cs.values.push_back(calibration::from_coordinate(ep.coordinate, lo + (hi - lo) * u01(rng)));
+      }
     }
-    if (cs.truth->kind == calibration::EffectKind::material) {
-      cs.sim = static_cast<int>(sims.size());
-      sims.push_back(effect_simulation(c, cache, labels, *cs.truth, cs.values,
-                                       "truth " + std::to_string(k) + " " + cs.truth->name));
+    for (auto& s : truth_simulations(c, cache, labels, cs.truth, cs.values, k,
+                                     "truth " + std::to_string(k + 1) + " " + (cs.truth ? cs.truth->name : "none"))) {
+      cs.sims.push_back(static_cast<int>(sims.size()));
+      sims.push_back(std::move(s));
     }
   }
   std::printf("gap selftest: %d case(s), seed %u, base %s, %zu effect(s); %zu simulation(s) in %s\n", a.cases, a.seed,
@@ -100,7 +103,7 @@ int gap_selftest(const GapSelftestArgs& a) {
   for (const auto& s : sims)
     if (s.id.rfind("truth ", 0) != 0) shared.push_back(s);
   calibration::DiagnosisInput in = diagnosis_input(c, shared, base_values);
-  const calibration::FeatureSpread spread = calibration::simulator_spread(spread_curves(sims), c.features);
+  const std::map<std::string, calibration::SimulatedTest> simulated = simulated_tests(c, in.base, spread_curves(sims));
 
   fs::create_directories(out);
   std::ofstream csv(out + "/selftest.csv");
@@ -112,25 +115,22 @@ int gap_selftest(const GapSelftestArgs& a) {
     const Case& cs = cases[k];
     const std::string truth = cs.truth ? cs.truth->name : "none";
     // The true curves.
-    std::map<std::string, calibration::Curve> curves = in.base;
-    if (cs.truth && cs.truth->kind == calibration::EffectKind::material) {
-      curves = read_simulated_curves(sims[cs.sim].dir);
-    } else if (cs.truth) {
-      for (auto& [test, cu] : curves) cu = calibration::apply_transform(*cs.truth, cs.values, cu, in.context.at(test));
+    std::vector<std::map<std::string, calibration::Curve>> draws;
+    for (int i : cs.sims) {
+      draws.push_back(read_simulated_curves(sims[i].dir));
+      for (auto it = draws.back().begin(); it != draws.back().end();)  // the tests the base has
+        it = in.base.count(it->first) ? std::next(it) : draws.back().erase(it);
+      if (cs.truth && cs.truth->kind == calibration::EffectKind::transform)
+        for (auto& [test, cu] : draws.back()) cu = calibration::apply_transform(*cs.truth, cs.values, cu, in.context.at(test));
     }
     const std::string dir = out + "/case_" + std::to_string(k + 1) + "/measured";
     fs::remove_all(dir);
-    calibration::write_measured_data(calibration::synthetic_measured(curves, diameter, spec, a.seed * 1000003ull + k), dir,
+    calibration::write_measured_data(calibration::synthetic_measured(draws, diameter, spec, a.seed * 1000003ull + k), dir,
                                      "stemcut gap selftest, case " + std::to_string(k + 1) + ": synthetic (the truth is in ../truth.txt)");
     std::ofstream(out + "/case_" + std::to_string(k + 1) + "/truth.txt")
         << truth << (cs.truth ? ": " + values_text(*cs.truth, cs.values) : "") << "\n";
     // The diagnosis, blind: the measured set read back as a user's would be.
     const calibration::MeasuredData measured = calibration::read_measured_data(dir, names);
-    std::map<std::string, calibration::SimulatedTest> simulated;
-    for (const auto& [test, cu] : in.base) {  // the exponent as gap.cpp gives it (not a fitted observation)
-      simulated[test] = {cu.displacement, cu.force, stem::find_lab_test(test)->size_exponent, "", NAN, {}};
-      if (const auto sp = spread.find(test); sp != spread.end()) simulated[test].feature_sd = sp->second;
-    }
     const auto rows = calibration::gap_map(measured, simulated, c.features);
     calibration::DiagnosisInput ci = in;
     ci.observations = calibration::observations_from_gap_map(rows, c.default_cv);
@@ -191,7 +191,8 @@ int gap_selftest(const GapSelftestArgs& a) {
   md << "# stemcut gap selftest\n\n" << a.cases << " case(s), seed " << a.seed << ", base " << c.params << " (scenarios "
      << c.scenarios << "); " << c.specimens << " specimens per test, specimen scatter " << sim::fmt("%.0f", 100 * c.specimen_cv)
      << " % (force) and " << sim::fmt("%.0f", 100 * c.displacement_cv) << " % (displacement), force noise "
-     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c) << ".\n\n";
+     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c) << ". Each case's true stem: " << truth_description(c)
+     << ".\n\n";
   md << "- right effect first: " << right << " of " << a.cases << " (target: 9 of 10)\n";
   md << "- magnitude within 25 %: " << magnitude_ok << " of " << magnitude_n << "\n";
   md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n";

@@ -180,6 +180,10 @@ GapConfig read_gap_config(const std::string& file) {
   c.specimen_cv = r.number("selftest.specimen_cv", 0.08, {0, 0.5, false, false});
   c.displacement_cv = r.number("selftest.displacement_cv", 0.05, {0, 0.5, false, false});
   c.noise = r.number("selftest.noise", 0.005, {0, 0.2, false, false});
+  c.draws = r.integer("selftest.draws", c.specimens, 1, 1000);
+  if (c.draws > c.specimens)
+    throw sim::UserError(file + ": selftest.draws = " + std::to_string(c.draws) + ": at most selftest.specimens (" +
+                         std::to_string(c.specimens) + "): each draw is one or more specimens");
   r.check_all_used();
   if (!(c.features.linear_lo < c.features.linear_hi))
     throw sim::UserError(file + ": features.linear_low must be below features.linear_high");
@@ -273,11 +277,69 @@ std::string spread_description(const GapConfig& c) {
                          : sim::fmt("a Weibull strength scatter of shape m = %g (the base has none)", c.spread_weibull_shape));
 }
 
+std::map<std::string, calibration::SimulatedTest> simulated_tests(
+    const GapConfig& c, const std::map<std::string, calibration::Curve>& base,
+    const std::vector<std::map<std::string, calibration::Curve>>& spread_runs) {
+  const bool own = spread_is_own_scatter(c);
+  std::vector<std::map<std::string, calibration::Curve>> draws = spread_runs;
+  if (own) draws.insert(draws.begin(), base);
+  const calibration::FeatureSpread spread = calibration::simulator_spread(draws, c.features);
+  const calibration::FeatureMean mean = own ? calibration::simulator_mean(draws, c.features) : calibration::FeatureMean{};
+  std::map<std::string, calibration::SimulatedTest> out;
+  for (const auto& [test, curve] : base) {
+    const stem::LabTestInfo* info = stem::find_lab_test(test);
+    calibration::SimulatedTest s;
+    s.displacement = curve.displacement;
+    s.force = curve.force;
+    s.diameter_exponent = info->size_exponent;
+    s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
+    s.peak_cv = NAN;  // the nominal specimen only, unless the draws are the model's own specimens
+    if (own) {
+      std::vector<calibration::Curve> specimens;
+      for (const auto& d : draws)
+        if (d.count(test)) specimens.push_back(d.at(test));
+      s.peak_cv = calibration::peak_cv(specimens);
+    }
+    if (const auto sp = spread.find(test); sp != spread.end()) s.feature_sd = sp->second;
+    if (const auto m = mean.find(test); m != mean.end()) s.feature_mean = m->second;
+    out[test] = std::move(s);
+  }
+  return out;
+}
+
 GapSimulation effect_simulation(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
                                 const calibration::EffectInfo& e, const std::vector<double>& values, const std::string& id) {
   toml::table t = parameter_tables(c.params);
   for (size_t p = 0; p < e.parameters.size(); ++p) set_value(t, e.parameters[p], values[p]);
   return make_simulation(c, cache, labels, t, id, e.name, values);
+}
+
+std::vector<GapSimulation> truth_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
+                                             const calibration::EffectInfo* e, const std::vector<double>& values, int k,
+                                             const std::string& id) {
+  const toml::table base = parameter_tables(c.params);
+  const SpreadSeeds ss = spread_seeds(base);
+  const bool material = e && e->kind == calibration::EffectKind::material;
+  const int n = ss.own_scatter ? c.draws : 1;
+  std::vector<GapSimulation> out;
+  for (int j = 0; j < n; ++j) {
+    toml::table t = base;
+    if (ss.own_scatter) set_path(t, "bond.scatter_seed", static_cast<std::int64_t>(ss.first + c.spread_runs + k * n + j));
+    if (material)
+      for (size_t p = 0; p < e->parameters.size(); ++p) set_value(t, e->parameters[p], values[p]);
+    out.push_back(make_simulation(c, cache, labels, t, id + (n > 1 ? " draw " + std::to_string(j + 1) : ""),
+                                  material ? e->name : "", material ? values : std::vector<double>{}));
+  }
+  return out;
+}
+
+std::string truth_description(const GapConfig& c) {
+  const SpreadSeeds ss = spread_seeds(parameter_tables(c.params));
+  if (!ss.own_scatter)
+    return "the base model itself (it has no strength scatter, so no other draw of it: a truth simulated at the true "
+           "values is reproduced exactly there)";
+  return std::to_string(c.draws) + " draw(s) of the base's own strength scatter that no diagnosis simulation is (seeds from " +
+         std::to_string(ss.first + c.spread_runs) + "), specimen i the draw i mod " + std::to_string(c.draws);
 }
 
 bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims, const std::vector<std::string>& labels,

@@ -10,6 +10,7 @@
 #include "calibration/curve_features.hpp"
 #include "calibration/diagnosis.hpp"
 #include "calibration/effects.hpp"
+#include "calibration/gap_map.hpp"
 #include "calibration/job_queue.hpp"
 
 namespace studies {
@@ -36,6 +37,9 @@ struct GapConfig {
   // [selftest]
   int specimens = 10;
   double specimen_cv = 0.08, displacement_cv = 0.05, noise = 0.005;
+  // Where the base has a strength scatter of its own: the draws of it a case's specimens are
+  // (specimen i the draw i mod draws; default: each specimen its own, as real ones are).
+  int draws = 0;
 };
 GapConfig read_gap_config(const std::string& file);
 
@@ -61,9 +65,31 @@ bool spread_is_own_scatter(const GapConfig& c);
 // What the spread runs are, in words (for the reports): "4 runs of the base, Weibull m = 20, seeds 2-5".
 std::string spread_description(const GapConfig& c);
 
-// One more simulation: a material effect at `values` (the self-test's truth).
+// The base model's simulated tests as the gap map takes them: the nominal curves, the size
+// exponent, and from the spread runs each feature's spread. Where the spread runs are the base's
+// own strength scatter (spread_is_own_scatter), the base run is one draw among them: the spread,
+// the peak's CV and the model's mean (the gap map's `simulated`) are taken over the base and
+// the runs together.
+std::map<std::string, calibration::SimulatedTest> simulated_tests(
+    const GapConfig& c, const std::map<std::string, calibration::Curve>& base,
+    const std::vector<std::map<std::string, calibration::Curve>>& spread_runs);
+
+// One more simulation: a material effect at `values` (a check at a fit).
 GapSimulation effect_simulation(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
                                 const calibration::EffectInfo& e, const std::vector<double>& values, const std::string& id);
+
+// The self-test's true stems of case `k` (0 for the first): the base with a material effect at
+// `values` (or none: effect nullptr or a transform). Where the base has a strength scatter of its
+// own, `selftest.draws` draws of it that no diagnosis simulation is (seeds after the last spread
+// run's): a real stem is not the simulator's own seed, and a truth that is makes the misfit's
+// minimum a point that only a simulation at the true values finds. A base without scatter has no
+// other draw: its truth is the base model itself, one simulation. (Not the spread runs' Weibull
+// m = 20: that is another model, whose weakest-link peaks lie 20-25 % below the base's.)
+std::vector<GapSimulation> truth_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
+                                             const calibration::EffectInfo* e, const std::vector<double>& values, int k,
+                                             const std::string& id);
+// In words, for the reports.
+std::string truth_description(const GapConfig& c);
 
 // Runs (or, with a job list, lists) the simulations not yet in the cache. False: a job list was
 // written. Throws when one fails.

@@ -91,6 +91,14 @@ add_test(NAME cli.gap_selftest_reduced
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.gap_selftest_reduced PROPERTIES FIXTURES_REQUIRED gap_diagnosis
   PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: (9|10) of 10")
+add_test(NAME cli.gap_selftest_reduced_scatter
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut gap selftest scenarios/tests/gap_reduced_scatter.toml --cases 2 --seed 1
+          --out ${PROJECT_BINARY_DIR}/test_out/gap_scatter/selftest --cache ${PROJECT_BINARY_DIR}/test_out/gap_scatter/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# A fresh draw of a scattered model is not a gap: case 1 (no effect, ten specimens each their own
+# draw) must be answered none against the model's mean.
+set_tests_properties(cli.gap_selftest_reduced_scatter PROPERTIES
+  PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: 2 of 2")
 add_test(NAME cli.gap_unknown_effect_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024
@@ -100,6 +108,11 @@ add_test(NAME cli.gap_spread_of_one_run_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_spread_one_run.toml: spread.runs = 1: a spread needs at least 2 runs"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_spread_one_run.toml --measured scenarios/measured/cao2024
           --out ${PROJECT_BINARY_DIR}/test_out/gap_bad_spread --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad_spread/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.gap_selftest_draws_above_specimens_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_selftest_draws_too_many.toml: selftest.draws = 6: at most selftest.specimens"
+          ${PROJECT_BINARY_DIR}/stemcut gap selftest ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_selftest_draws_too_many.toml --cases 2
+          --out ${PROJECT_BINARY_DIR}/test_out/gap_bad_draws --cache ${PROJECT_BINARY_DIR}/test_out/gap_bad_draws/cache
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gap_unknown_test_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "measured_unknown_test/specimens.csv:3: column 'test': 'three_point_bend' is not a test"

@@ -41,9 +41,9 @@ std::map<std::string, Curve> base_tests() {
 void observe(DiagnosisInput& in, const std::map<std::string, Curve>& truth, std::uint64_t seed) {
   std::map<std::string, double> d;
   for (const auto& [t, c] : truth) d[t] = 6e-3;
-  const MeasuredData m = synthetic_measured(truth, d, SyntheticSpec{10, 0.05, 0.03, 0.002}, seed);
+  const MeasuredData m = synthetic_measured({truth}, d, SyntheticSpec{10, 0.05, 0.03, 0.002}, seed);
   std::map<std::string, SimulatedTest> sim;
-  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN, {}};
+  for (const auto& [t, c] : in.base) sim[t] = {c.displacement, c.force, 2, "", NAN, {}, {}};
   in.observations = observations_from_gap_map(gap_map(m, sim, in.features), in.default_cv);
 }
 
@@ -242,4 +242,15 @@ TEST_CASE("a material effect: the fit searches from every simulated point, not o
   REQUIRE(dg.ranked.front().parameters[0].value == Approx(0.027).epsilon(0.05));
   // the misfit left is the specimens' noise, not the 0.9 basin's 12 % peaks
   REQUIRE(dg.ranked.front().misfit_after < dg.threshold);
+}
+
+TEST_CASE("synthetic specimens are drawn in turn from the true stems given", "[diagnosis]") {
+  // two draws of a scattered model: peaks 100 and 120 N; no specimen scatter, no noise
+  const std::vector<std::map<std::string, Curve>> draws = {{{"axial_tension", brittle(600e3, 100)}},
+                                                           {{"axial_tension", brittle(600e3, 120)}}};
+  const MeasuredData m = synthetic_measured(draws, {{"axial_tension", 1.1e-3}}, SyntheticSpec{5, 0, 0, 0}, 7);
+  const auto& rows = m.tests.at("axial_tension");
+  REQUIRE(rows.size() == 5);
+  for (size_t i = 0; i < rows.size(); ++i) CHECK(rows[i].peak == Approx(i % 2 ? 120.0 : 100.0).epsilon(1e-12));
+  CHECK_THROWS_AS(synthetic_measured({}, {}, SyntheticSpec{}, 1), sim::UserError);
 }

@@ -73,3 +73,41 @@ TEST_CASE("the model's specimen scatter is its runs' peak CV", "[diagnosis]") {
   CHECK(cv == Approx(0.1).epsilon(1e-12));
   CHECK(std::isnan(peak_cv({brittle(1e5, 90)})));
 }
+
+TEST_CASE("the model's mean over its draws, and the step from the base's draw to it", "[diagnosis]") {
+  // three draws of a scattered model: peaks 1300 (the base run), 1400, 1450 N: mean 1383.3
+  std::vector<std::map<std::string, Curve>> draws;
+  for (double peak : {1300.0, 1400.0, 1450.0}) draws.push_back({{"radial_compression", brittle(4e6, peak)}});
+  const FeatureMean m = simulator_mean(draws, {});
+  CHECK(m.at("radial_compression").at("peak") == Approx(4150.0 / 3).epsilon(1e-12));
+  CHECK(m.at("radial_compression").at("residual") == Approx(0.2 * 4150.0 / 3).epsilon(1e-12));
+
+  // the gap map's simulated value is then the mean, the base run's kept beside it
+  GapRow peak, toe;
+  for (GapRow* r : {&peak, &toe}) {
+    r->test = "radial_compression";
+    r->unit = std::string("N");
+    r->n = 10;
+    r->measured_sd = 4 * std::sqrt(10.0);
+  }
+  peak.feature = "peak";
+  peak.measured = 1400;
+  peak.simulated = 1380;
+  peak.base_draw = 1300;
+  peak.simulated_sd = NAN;
+  toe.feature = "toe";
+  toe.measured = 0.05;
+  toe.simulated = 0.03;
+  toe.base_draw = 0.01;
+  toe.simulated_sd = NAN;
+  const auto obs = observations_from_gap_map({peak, toe}, 0.1);
+  REQUIRE(obs.size() == 2);
+  CHECK(obs[0].draw_factor == Approx(1380.0 / 1300));  // a size: as a factor
+  CHECK(obs[0].draw_offset == 0.0);
+  CHECK(obs[1].draw_factor == 1.0);                     // the toe: as an offset
+  CHECK(obs[1].draw_offset == Approx(0.02));
+  // a prediction of the base's draw (1300 N) is the model's mean, 1380 N: 20 N below the data
+  CHECK(misfit({{"radial_compression", {{"peak", 1300.0}}}}, {obs[0]}) == Approx(25.0));  // (20 / 4)^2
+  // an effect's level at the same seed, 10 % up on the base's draw: 10 % up on the mean too
+  CHECK(misfit({{"radial_compression", {{"peak", 1430.0}}}}, {obs[0]}) == Approx(std::pow((1518.0 - 1400) / 4, 2)));
+}
