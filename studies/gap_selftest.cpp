@@ -2,8 +2,8 @@
 // measured sets made by the simulator itself, each with one effect of the file's library (or
 // none: the first case) switched on at a magnitude drawn from its prior, with specimen scatter
 // and measurement noise; the diagnosis runs on each without being told which. The effect levels
-// are simulated once for all cases; each case's true stem is one more simulation, a draw of the
-// simulator's spread that no diagnosis simulation is (truth_simulation).
+// are simulated once for all cases; each case's true stem is one more simulation (a base with a
+// scatter of its own: one per specimen, draws that no diagnosis simulation is; truth_simulations).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -191,8 +191,8 @@ int gap_selftest(const GapSelftestArgs& a) {
   md << "# stemcut gap selftest\n\n" << a.cases << " case(s), seed " << a.seed << ", base " << c.params << " (scenarios "
      << c.scenarios << "); " << c.specimens << " specimens per test, specimen scatter " << sim::fmt("%.0f", 100 * c.specimen_cv)
      << " % (force) and " << sim::fmt("%.0f", 100 * c.displacement_cv) << " % (displacement), force noise "
-     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c) << ". Each case's true stem: " << truth_description(c)
-     << ".\n\n";
+     << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c)
+     << ". Each case's true stem: " << truth_description(c) << ".\n\n";
   md << "- right effect first: " << right << " of " << a.cases << " (target: 9 of 10)\n";
   md << "- magnitude within 25 %: " << magnitude_ok << " of " << magnitude_n << "\n";
   md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n";
