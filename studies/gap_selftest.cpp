@@ -19,6 +19,7 @@
 #include "studies/gap_setup.hpp"
 #include "calibration/diagnosis.hpp"
 #include "calibration/gap_map.hpp"
+#include "calibration/gap_power.hpp"
 #include "calibration/simulator_spread.hpp"
 #include "calibration/synthetic_data.hpp"
 #include "sim/units.hpp"
@@ -51,6 +52,36 @@ std::string values_text(const calibration::EffectInfo& e, const std::vector<doub
     s += (k ? "; " : "") + e.parameters[k].name + " = " + sim::fmt("%.4g", v[k] * e.parameters[k].to_unit) +
          (e.parameters[k].unit == "-" ? "" : " " + e.parameters[k].unit);
   return s;
+}
+
+// The case's signal and the gap test's power for it (calibration/gap_power.hpp). The true stems'
+// features without specimen scatter or noise (the mean over the draws) stand for the measured
+// values; the signal is the base's misfit against them, on the case's own scales (which also
+// hold the simulator's spread, so J is not a plain non-central chi-square). The answer also
+// counts an effect whose evidence alone is strong, so the power is a lower bound on its chance
+// of being seen.
+struct Signal {
+  double J = NAN, power = NAN;
+};
+Signal case_signal(const std::vector<std::map<std::string, calibration::Curve>>& draws,
+                   const std::vector<calibration::Observation>& observations, const calibration::Prediction& base,
+                   const calibration::CurveFeatureSettings& settings, double threshold, std::uint64_t seed) {
+  std::map<std::string, std::map<std::string, std::vector<double>>> values;
+  for (const auto& d : draws)
+    for (const auto& [test, curve] : d)
+      for (const auto& [feature, v] : calibration::curve_feature_values(curve, settings))
+        if (std::isfinite(v)) values[test][feature].push_back(v);
+  std::vector<calibration::Observation> truth;
+  for (calibration::Observation o : observations) {
+    const auto t = values.find(o.test);
+    if (t == values.end() || !t->second.count(o.feature)) continue;
+    const auto& v = t->second.at(o.feature);
+    double sum = 0;
+    for (double x : v) sum += x;
+    o.measured = sum / static_cast<double>(v.size());
+    truth.push_back(o);
+  }
+  return {calibration::misfit(base, truth), calibration::gap_test_power(base, truth, threshold, 2000, seed)};
 }
 
 }  // namespace
@@ -107,9 +138,11 @@ int gap_selftest(const GapSelftestArgs& a) {
 
   fs::create_directories(out);
   std::ofstream csv(out + "/selftest.csv");
-  csv << "case,truth,truth_values,answer,right,magnitude_error_pct,heldout_fall_pct,evidence_truth,evidence_best,intervals_holding_truth\n";
+  csv << "case,truth,truth_values,answer,right,magnitude_error_pct,heldout_fall_pct,evidence_truth,evidence_best,intervals_holding_truth,"
+         "signal_J,threshold_J,detection_power\n";
   std::map<std::string, std::map<std::string, int>> confusion;
   int right = 0, magnitude_ok = 0, magnitude_n = 0, shrink_ok = 0, shrink_n = 0, covered = 0, intervals = 0;
+  std::string faint;  // the cases whose effect the gap test sees less often than not
   calibration::SyntheticSpec spec{c.specimens, c.specimen_cv, c.displacement_cv, c.noise};
   for (int k = 0; k < a.cases; ++k) {
     const Case& cs = cases[k];
@@ -138,6 +171,11 @@ int gap_selftest(const GapSelftestArgs& a) {
                                               "gap selftest " + a.batch.file, "case " + std::to_string(k + 1) + " ");
     if (!checked) return 0;  // a job list of the checks was written
     const calibration::Diagnosis& d = *checked;
+    const Signal sg = case_signal(draws, ci.observations, d.base_prediction, c.features, d.threshold, a.seed * 7919ull + k);
+    const double signal = sg.J, power = sg.power;
+    if (cs.truth && power < 0.5)
+      faint += (faint.empty() ? "" : ", ") + std::to_string(k + 1) + " (" + truth + ": signal " + sim::fmt("%.3g", signal) +
+               ", power " + sim::fmt("%.2f", power) + ")";
     write_diagnosis(out + "/case_" + std::to_string(k + 1), ci, d, "Self-test case " + std::to_string(k + 1) + " (blind).");
     bool ok = d.answer == truth;
     if (!ok && d.answer_members.size() == 2)
@@ -180,11 +218,13 @@ int gap_selftest(const GapSelftestArgs& a) {
     csv << k + 1 << "," << truth << ",\"" << (cs.truth ? values_text(*cs.truth, cs.values) : "") << "\"," << d.answer
         << "," << (ok ? 1 : 0) << "," << sim::fmt("%.1f", mag) << "," << sim::fmt("%.1f", fall) << "," << sim::fmt("%.2f", ev_truth)
         << "," << sim::fmt("%.2f", d.ranked.empty() ? NAN : d.ranked.front().evidence) << ","
-        << (std::isfinite(mag) ? std::to_string(covers) + " of " + std::to_string(fitted) : "") << "\n";
-    std::printf("  case %d: truth %s%s -> answer %s (%s)%s\n", k + 1, truth.c_str(),
+        << (std::isfinite(mag) ? std::to_string(covers) + " of " + std::to_string(fitted) : "") << ","
+        << sim::fmt("%.4g", signal) << "," << sim::fmt("%.4g", d.threshold) << "," << sim::fmt("%.3f", power) << "\n";
+    std::printf("  case %d: truth %s%s -> answer %s (%s)%s; signal J %.4g, the gap test %s %.2f\n", k + 1, truth.c_str(),
                 cs.truth ? (" (" + values_text(*cs.truth, cs.values) + ")").c_str() : "", d.answer.c_str(),
                 ok ? "right" : "WRONG",
-                std::isfinite(mag) ? sim::fmt(", magnitude off by %.1f %%", mag).append(sim::fmt(", held-out misfit %+.0f %%", -fall)).c_str() : "");
+                std::isfinite(mag) ? sim::fmt(", magnitude off by %.1f %%", mag).append(sim::fmt(", held-out misfit %+.0f %%", -fall)).c_str() : "",
+                signal, cs.truth ? "sees it with power" : "alarms falsely at the rate", power);
     std::fflush(stdout);
   }
   std::ostringstream md;
@@ -197,7 +237,12 @@ int gap_selftest(const GapSelftestArgs& a) {
   md << "- magnitude within 25 %: " << magnitude_ok << " of " << magnitude_n << "\n";
   md << "- held-out misfit down by >= 60 %: " << shrink_ok << " of " << shrink_n << "\n";
   md << "- the fitted interval holds the truth: " << covered << " of " << intervals
-     << " parameters (a profile interval of Delta J = 1: about 68 % expected where the misfit is a chi-square)\n\n";
+     << " parameters (a profile interval of Delta J = 1: about 68 % expected where the misfit is a chi-square)\n";
+  md << "- effects these data show less often than not (the signal: the base's misfit against the true stems without "
+        "specimen scatter or noise; the power: the share of 2,000 draws of the measured means about the truth, each by "
+        "its standard error and correlated as the specimens' features are, whose J_base exceeds the gap's threshold; for "
+        "the no-effect case, its false-alarm rate): "
+     << (faint.empty() ? std::string("none") : faint) << "\n\n";
   md << "Confusion (rows: truth; columns: answer):\n\n| truth | answers |\n|---|---|\n";
   for (const auto& [t, row] : confusion) {
     md << "| " << t << " |";

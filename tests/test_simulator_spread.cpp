@@ -5,6 +5,7 @@
 #include <string>
 
 #include "calibration/diagnosis.hpp"
+#include "calibration/gap_power.hpp"
 #include "calibration/simulator_spread.hpp"
 
 using namespace calibration;
@@ -110,4 +111,17 @@ TEST_CASE("the model's mean over its draws, and the step from the base's draw to
   CHECK(misfit({{"radial_compression", {{"peak", 1300.0}}}}, {obs[0]}) == Approx(25.0));  // (20 / 4)^2
   // an effect's level at the same seed, 10 % up on the base's draw: 10 % up on the mean too
   CHECK(misfit({{"radial_compression", {{"peak", 1430.0}}}}, {obs[0]}) == Approx(std::pow((1518.0 - 1400) / 4, 2)));
+}
+
+TEST_CASE("the gap test's power: its false-alarm rate at no signal, a normal tail's at a known one", "[diagnosis]") {
+  // one feature known to 1 N, the base on the truth or 3 N off it; chi-square 95 % of 1: 3.841
+  Observation o;
+  o.test = "axial_tension";
+  o.feature = "peak";
+  o.measured = 100;
+  o.scale = o.measured_scale = 1;
+  const double threshold = 3.841;
+  CHECK(gap_test_power({{"axial_tension", {{"peak", 100.0}}}}, {o}, threshold, 20000, 1) == Approx(0.05).margin(0.006));
+  // P(|3 + e| > 1.96) = Phi(-1.04) + Phi(-4.96) = 0.1492 + 0.0000
+  CHECK(gap_test_power({{"axial_tension", {{"peak", 103.0}}}}, {o}, threshold, 20000, 2) == Approx(0.8508).margin(0.008));
 }
