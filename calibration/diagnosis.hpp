@@ -116,11 +116,6 @@ Diagnosis diagnose(const DiagnosisInput& in);
 // curves); `level` says which ("base", or the level's values).
 std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level);
 
-// Curves to draw for a fit: the transforms at the fitted values on the base curves, or on the
-// material effect's simulated level nearest the fit (the surrogate interpolates features, not
-// curves); `level` says which ("base", or the level's values).
-std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level);
-
 // The misfit of a prediction on the observations.
 double misfit(const Prediction& p, const std::vector<Observation>& obs);
 
