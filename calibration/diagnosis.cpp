@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 
 #include "sim/types.hpp"
 
@@ -33,6 +35,7 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
       o.scale = g.n >= 2 ? g.measured_sd / std::sqrt(static_cast<double>(g.n)) : g.measured_sd;
       if (g.feature == "drops" && g.n >= 2) o.scale = std::max(o.scale, 1.0 / std::sqrt(static_cast<double>(g.n)));
       o.scale_from_sd = true;
+      o.n = g.n;
       o.correlation = g.correlation;
     } else {
       o.scale = default_cv * std::abs(g.measured);
@@ -552,9 +555,33 @@ Diagnosis diagnose(const DiagnosisInput& in) {
   for (const auto* e : in.effects) d.ranked.push_back(evaluate(m, m.candidate({e}), d.base_misfit, d.base_prediction, true));
   std::stable_sort(d.ranked.begin(), d.ranked.end(), [](const EffectFit& a, const EffectFit& b) { return a.evidence > b.evidence; });
   // A gap: the base misfit beyond chi-square 95 %, or one effect strongly better than none
-  // (evidence >= 6, "strong" on Kass and Raftery's scale of BIC differences): a single feature
-  // far off can hide in a sum over many that agree.
-  d.significant = d.base_misfit > d.threshold || (!d.ranked.empty() && d.ranked.front().evidence >= 6);
+  // (evidence >= 6, "strong" on Kass and Raftery's scale of BIC differences) where a single
+  // feature is far off (beyond Student's t of its specimens' n - 1 degrees of freedom, since its
+  // scale holds their sample sd, at 95 % two-sided and Bonferroni-corrected for the n features):
+  // such a feature can hide in a sum over many that agree. The
+  // evidence alone is not enough: the simulator's crack path jumps between nearby parameters, so
+  // a material effect's check a few per cent from the base is another draw of the path, and the
+  // best of several draws fits the specimens' noise better than none by more than a smooth
+  // model's chi-square of k would (a no-effect case of the full self-test: J 27.4 to 12.9 with a
+  // phloem 7 % softer, evidence 7.6, every feature within 3 sd).
+  // (The no-effect case above: the bending slope 3.3 standard errors off, of a sample sd half
+  // the specimens' true one: 1.7 true errors.)
+  double worst = 0;
+  const double tail = 1 - 0.05 / (2.0 * d.n);
+  for (const auto& o : in.observations) {
+    double v = NAN;
+    if (auto t = d.base_prediction.find(o.test); t != d.base_prediction.end())
+      if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
+    const double z = std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
+    const double q = o.scale_from_sd && o.n >= 2 ? boost::math::quantile(boost::math::students_t(o.n - 1), tail)
+                                                 : boost::math::quantile(boost::math::normal(), tail);
+    if (z * z / (q * q) > worst) {
+      worst = z * z / (q * q);
+      d.max_z2 = z * z;
+      d.single_threshold = q * q;
+    }
+  }
+  d.significant = d.base_misfit > d.threshold || (!d.ranked.empty() && d.ranked.front().evidence >= 6 && worst > 1);
   // Pairs among the best few (at most one material effect: two would need joint simulations).
   const int np = std::min<int>(in.pair_candidates, static_cast<int>(d.ranked.size()));
   for (int a = 0; a < np; ++a)

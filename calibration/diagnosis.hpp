@@ -30,6 +30,7 @@ struct Observation {
   std::string test, feature, unit;
   double measured = 0, scale = 0;  // scale: hypot(measured_scale, simulator_sd)
   bool scale_from_sd = false;  // measured_scale is sd / sqrt(n) of the specimens; else default_cv x |measured|
+  int n = 0;                   // the specimens behind the measured mean (0: a summary, or none)
   double measured_scale = 0;   // the measured mean's own uncertainty
   double simulator_sd = 0;     // the simulator's own spread of the feature at the measured value (0: not measured)
   // From a prediction (of the base run's draw, or of an effect's level simulated with the same
@@ -100,6 +101,10 @@ struct EffectFit {
 struct Diagnosis {
   int n = 0;                          // observations
   double base_misfit = 0, threshold = 0;  // J_base, chi-square 95 % of n
+  // The base's single feature farthest off against its own threshold: its z^2, and the square of
+  // Student's t of its specimens' n - 1 degrees of freedom (a normal's without specimens) at
+  // 1 - 0.05 / (2 n), two-sided and Bonferroni-corrected for the n features.
+  double max_z2 = 0, single_threshold = 0;
   bool significant = false;
   std::vector<EffectFit> ranked;      // single effects, best evidence first
   std::vector<EffectFit> pairs;       // best first

@@ -159,7 +159,13 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
         "Held out: each feature predicted by the fit to the others.\n\n";
   md << "## 1. Where the gap lies\n\nThe base model's misfit is J = " << num(d.base_misfit) << " on " << d.n
      << " features (chi-square 95 %: " << num(d.threshold) << "): "
-     << (d.significant ? "a significant gap" : "no significant gap") << ". By test:";
+     << (!d.significant ? "no significant gap"
+         : d.base_misfit > d.threshold
+             ? "a significant gap"
+             : "a significant gap: one feature far off (its z^2 " + num(d.max_z2) + " beyond " + num(d.single_threshold) +
+                   ", Student's t squared at 95 %, Bonferroni-corrected for the features) and an effect strongly better than none")
+     << "; the feature farthest off against its threshold: z^2 " << num(d.max_z2) << " against " << num(d.single_threshold)
+     << ". By test:";
   if (!d.ranked.empty())
     for (const auto& [t, v] : d.ranked.front().test_before) md << " " << t << " " << num(v) << ";";
   md << " (gap_map.md has it feature by feature).\n\n## 2. Which unmodelled effect\n\n";
