@@ -2,6 +2,8 @@
 // transform against its analytic law, and the diagnosis on synthetic data whose effect is known
 // (no simulation: the base curves are made here).
 #include <catch2/catch.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <algorithm>
 #include <cmath>
 
@@ -205,6 +207,13 @@ TEST_CASE("the diagnosis answers none when the data are the base model with nois
   const DiagnosisInput in = input_for(base_tests(), {"fixture_compliance", "sensor_lowpass", "diameter", "rate"}, 11);
   const Diagnosis d = diagnose(in);
   REQUIRE(d.answer == "none");
+  // the single-feature test behind an effect's evidence: Student's t of the 10 specimens' 9
+  // degrees of freedom at 1 - 0.05 / (2 n), squared; the worst feature within it
+  const double t = boost::math::quantile(boost::math::students_t(9), 1 - 0.05 / (2.0 * d.n));
+  CHECK(d.single_threshold == Approx(t * t).epsilon(1e-12));
+  const double z = boost::math::quantile(boost::math::normal(), 1 - 0.05 / (2.0 * d.n));
+  CHECK(d.single_threshold > 1.5 * z * z);  // ten specimens' sd is itself uncertain: t's tails, not a normal's
+  CHECK(d.max_z2 < d.single_threshold);
 }
 
 TEST_CASE("a material effect: the surrogate through simulated levels recovers the truth between them", "[diagnosis]") {
