@@ -66,19 +66,12 @@ struct Signal {
 Signal case_signal(const std::vector<std::map<std::string, calibration::Curve>>& draws,
                    const std::vector<calibration::Observation>& observations, const calibration::Prediction& base,
                    const calibration::CurveFeatureSettings& settings, double threshold, std::uint64_t seed) {
-  std::map<std::string, std::map<std::string, std::vector<double>>> values;
-  for (const auto& d : draws)
-    for (const auto& [test, curve] : d)
-      for (const auto& [feature, v] : calibration::curve_feature_values(curve, settings))
-        if (std::isfinite(v)) values[test][feature].push_back(v);
+  const calibration::FeatureMean mean = calibration::simulator_mean(draws, settings);
   std::vector<calibration::Observation> truth;
   for (calibration::Observation o : observations) {
-    const auto t = values.find(o.test);
-    if (t == values.end() || !t->second.count(o.feature)) continue;
-    const auto& v = t->second.at(o.feature);
-    double sum = 0;
-    for (double x : v) sum += x;
-    o.measured = sum / static_cast<double>(v.size());
+    const auto t = mean.find(o.test);
+    if (t == mean.end() || !t->second.count(o.feature)) continue;
+    o.measured = t->second.at(o.feature);
     truth.push_back(o);
   }
   return {calibration::misfit(base, truth), calibration::gap_test_power(base, truth, threshold, 2000, seed)};
