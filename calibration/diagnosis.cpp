@@ -20,6 +20,25 @@ std::map<std::string, double> curve_feature_values(const Curve& c, const CurveFe
   return feature_values(curve_features(c.displacement, c.force, s));
 }
 
+namespace {
+
+// A size (a force, a slope, an energy, a displacement at peak) scales with itself; the toe and
+// the count of drops do not.
+bool is_size(const std::string& feature) { return feature != "toe" && feature != "drops"; }
+
+// An observation's standardised residual for a prediction: the prediction carried to the model's
+// mean (draw_factor, draw_offset) less the measured value, over the scale. A feature the
+// prediction lacks (no linear phase found, say) counts as 3 sd off: a model that loses a
+// measured feature is penalised, not excused.
+double residual_z(const Prediction& p, const Observation& o) {
+  double v = NAN;
+  if (auto t = p.find(o.test); t != p.end())
+    if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
+  return std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
+}
+
+}  // namespace
+
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv) {
   std::vector<Observation> obs;
   for (const auto& g : rows) {
@@ -51,13 +70,13 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
       // is resolved from zero (more than twice its spread); the toe and the count of drops are
       // not sizes and keep their spread as measured.
       double sd = g.simulated_sd;
-      if (g.feature != "toe" && g.feature != "drops" && std::isfinite(g.simulated) && std::abs(g.simulated) > 2 * sd)
+      if (is_size(g.feature) && std::isfinite(g.simulated) && std::abs(g.simulated) > 2 * sd)
         sd *= std::abs(g.measured) / std::abs(g.simulated);
       o.simulator_sd = sd;
       o.scale = std::hypot(o.measured_scale, o.simulator_sd);
     }
     if (std::isfinite(g.base_draw) && std::isfinite(g.simulated)) {
-      if (g.feature != "toe" && g.feature != "drops" && std::abs(g.base_draw) > 0)
+      if (is_size(g.feature) && std::abs(g.base_draw) > 0)
         o.draw_factor = g.simulated / g.base_draw;
       else
         o.draw_offset = g.simulated - g.base_draw;
@@ -72,14 +91,8 @@ double misfit(const Prediction& p, const std::vector<Observation>& obs) {
   std::map<std::string, std::vector<int>> by_test;
   std::vector<double> z(obs.size());
   for (size_t i = 0; i < obs.size(); ++i) {
-    const Observation& o = obs[i];
-    double v = NAN;
-    if (auto t = p.find(o.test); t != p.end())
-      if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
-    // A feature the prediction lacks (no linear phase found, say) counts as 3 sd off: a
-    // model that loses a measured feature is penalised, not excused.
-    z[i] = std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
-    by_test[o.test].push_back(static_cast<int>(i));
+    z[i] = residual_z(p, obs[i]);
+    by_test[obs[i].test].push_back(static_cast<int>(i));
   }
   double J = 0;
   for (const auto& [test, idx] : by_test) {
@@ -558,21 +571,17 @@ Diagnosis diagnose(const DiagnosisInput& in) {
   // (evidence >= 6, "strong" on Kass and Raftery's scale of BIC differences) where a single
   // feature is far off (beyond Student's t of its specimens' n - 1 degrees of freedom, since its
   // scale holds their sample sd, at 95 % two-sided and Bonferroni-corrected for the n features):
-  // such a feature can hide in a sum over many that agree. The
-  // evidence alone is not enough: the simulator's crack path jumps between nearby parameters, so
-  // a material effect's check a few per cent from the base is another draw of the path, and the
-  // best of several draws fits the specimens' noise better than none by more than a smooth
-  // model's chi-square of k would (a no-effect case of the full self-test: J 27.4 to 12.9 with a
-  // phloem 7 % softer, evidence 7.6, every feature within 3 sd).
-  // (The no-effect case above: the bending slope 3.3 standard errors off, of a sample sd half
-  // the specimens' true one: 1.7 true errors.)
+  // such a feature can hide in a sum over many that agree. The evidence alone is not enough: the
+  // simulator's crack path jumps between nearby parameters, so a material effect's check a few
+  // per cent from the base is another draw of the path, and the best of several draws fits the
+  // specimens' noise better than none by more than a smooth model's chi-square of k would (a
+  // no-effect case of the full self-test: J 27.4 to 12.9 with a phloem 7 % softer, evidence 7.6;
+  // its worst feature, the bending slope, 3.3 standard errors off by a sample sd half the
+  // specimens' true one).
   double worst = 0;
   const double tail = 1 - 0.05 / (2.0 * d.n);
   for (const auto& o : in.observations) {
-    double v = NAN;
-    if (auto t = d.base_prediction.find(o.test); t != d.base_prediction.end())
-      if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
-    const double z = std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
+    const double z = residual_z(d.base_prediction, o);
     const double q = o.scale_from_sd && o.n >= 2 ? boost::math::quantile(boost::math::students_t(o.n - 1), tail)
                                                  : boost::math::quantile(boost::math::normal(), tail);
     if (z * z / (q * q) > worst) {
