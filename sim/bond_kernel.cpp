@@ -92,8 +92,8 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
   const BondBreakSink sink{report_break, &context};
   const int lanes = bond_kernel_lanes();
   auto* range = lanes == 8 ? bond_range_avx512 : lanes == 4 ? bond_range_avx2 : bond_range_scalar;
-  // Ranges of 256 bonds (a multiple of every lane width) per task.
-  parallel_for_ranges(m.size(), 256, [&](long begin, long end) { range(a, begin, end, sink); });
+  // One range per thread, its ends on the bond vectors' blocks (a multiple of every lane width).
+  parallel_for_split(m.size(), kBondVectorBlock, [&](long begin, long end) { range(a, begin, end, sink); });
   // Events from threads arrive in any order: sort so output is identical for any thread count.
   if (!events.empty())
     std::sort(events.begin(), events.end(), [](const BondBreakEvent& x, const BondBreakEvent& y) {

@@ -20,17 +20,26 @@ inline void parallel_for(long n, F&& f) {
   for (long i = 0; i < n; ++i) f(i);
 }
 
-// The items [0, n) in ranges of `chunk` (the last one shorter), f(begin, end) per range: for
-// kernels that take several items at once. The range boundaries do not depend on the thread count.
+// The items [0, n) in one contiguous range per thread, f(begin, end), every boundary but n a
+// multiple of `align`: for kernels that take several items at once and whose items cost alike
+// (the bonds). A split into many fixed ranges left one thread a range more than the other at
+// every step's end (13 against 12 of the bending stem's 25 ranges of 256 bonds); handing the
+// ranges out as threads came free was slower still (94-100 against 59-61 ns per particle-step
+// on 2 threads, 2026-12-18): the bond outputs the gather reads were then written by the other
+// core. The results do not depend on the thread count as long as an item's result does not
+// depend on where its range starts (the bond kernel's tail runs its scalar build: the same bits).
 template <class F>
-inline void parallel_for_ranges(long n, long chunk, F&& f) {
-  const long ranges = (n + chunk - 1) / chunk;
+inline void parallel_for_split(long n, long align, F&& f) {
   if (n <= kParallelMin || omp_get_max_threads() == 1) {
-    for (long r = 0; r < ranges; ++r) f(r * chunk, std::min(n, (r + 1) * chunk));
+    f(0L, n);
     return;
   }
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < ranges; ++r) f(r * chunk, std::min(n, (r + 1) * chunk));
+#pragma omp parallel
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const long blocks = (n + align - 1) / align;
+    f(std::min(n, blocks * t / threads * align), std::min(n, blocks * (t + 1) / threads * align));
+  }
 }
 
 // For loops whose items differ widely in cost (mesh queries).
