@@ -113,6 +113,12 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   b.contact_radius_factor = r.number("bond.contact_radius_factor", 1.6, {1, 3, false, false});
   b.damping_ratio = r.number("bond.damping_ratio", 0.0, {0, 1, false, false});
   b.softening = r.number("bond.softening_ratio", 1.0, {1, 20, false, false});
+  // lambda_T, the across-grain bonds' own (docs/scenario.md): at most lambda_L, as a crack along
+  // the grain (a split) costs wood far less than one across its fibres (of the order of 1 against
+  // 10 kJ/m^2: Ashby & Jones, Engineering Materials 1, the table of fracture toughness)
+  const double across = r.number("bond.across_grain.softening_ratio", b.softening, {1, b.softening, false, false});
+  b.grain.softening.ratio = across / b.softening;
+  b.grain.softening.exponent = r.number("bond.hankinson_exponent.softening", 2.0, {0, 10, true, false});
   b.compressive_strength_ratio = r.number("bond.compressive_strength_ratio", 0.0, {0, 20, false, false});
   read_grain(r, b.grain);
   b.scatter_seed = static_cast<std::uint64_t>(r.integer("bond.scatter_seed", 1, 0, 2147483647));

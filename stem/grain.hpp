@@ -29,9 +29,11 @@ struct GrainProperty {
   double at(double p_along, double theta) const { return hankinson(p_along, ratio * p_along, theta, exponent); }
 };
 
-// The across-grain ratios and exponents of the five bond properties.
+// The across-grain ratios and exponents of the five bond properties, and of the softening ratio
+// lambda (sim::BondParams::softening): the fibres' toughness need not be the split's.
 struct GrainSpec {
   GrainProperty kn, ks, sigma, tau, disk;
+  GrainProperty softening;  // ratio lambda_T / lambda_L (1: every bond softens alike)
 };
 
 }  // namespace stem

@@ -143,7 +143,9 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
                           g.tau.at(v.tau_max, theta) * f.tau * factors.strength,
                           g.disk.at(v.disk_radius(s.model.radius[a], s.model.radius[b]), theta), theta};
         // the band's own bonds soften by the crack band rule (BandBonds::toughness_factor)
-        q.softening = bond.softening * (band && p.sites[a].band && p.sites[b].band ? band->toughness_factor : 1.0);
+        // (lambda by Hankinson between the grain's lambda_L and lambda_T, as the other properties)
+        q.softening = g.softening.at(bond.softening, theta) *
+                      (band && p.sites[a].band && p.sites[b].band ? band->toughness_factor : 1.0);
         // scatter with the wider spread of the two tissues (the smaller Weibull shape)
         double m = sa.weibull_shape > 0 ? sa.weibull_shape : sb.weibull_shape;
         if (sb.weibull_shape > 0) m = std::min(m, sb.weibull_shape);

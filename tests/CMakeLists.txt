@@ -153,6 +153,7 @@ foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' 
                       "bad_hankinson_exponent|bond.hankinson_exponent.shear_strength' = 0: out of range: must be > 0"
                       "bad_weibull_shape|tissue.phloem.weibull_shape' = -2: out of range: must be > 0"
                       "bad_softening_ratio|bond.softening_ratio' = 0.5: out of range: must be >= 1 and <= 20"
+                      "bad_across_grain_softening|bond.across_grain.softening_ratio' = 6: out of range: must be >= 1 and <= 4"
                       "bad_compressive_strength_ratio|bond.compressive_strength_ratio' = -1: out of range: must be >= 0 and <= 20")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

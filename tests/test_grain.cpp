@@ -2,9 +2,12 @@
 // the Weibull strength scatter, and the isotropic limit (an equal L/T set is the old lattice).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "helpers.hpp"
+#include "scenario/lab_scenario.hpp"
 #include "stem/specimen.hpp"
 
 namespace {
@@ -83,6 +86,44 @@ TEST_CASE("Hankinson: an equal L/T pair is the isotropic value exactly, whatever
   CHECK(stem::grain_family(0) == stem::GrainFamily::along);
   CHECK(stem::grain_family(48 * kDeg) == stem::GrainFamily::oblique);
   CHECK(stem::grain_family(90 * kDeg) == stem::GrainFamily::across);
+}
+
+TEST_CASE("Grain: the softening ratio takes Hankinson's formula between lambda_L and lambda_T", "[grain][softening]") {
+  stem::BondSpec b = wood_bond();
+  b.softening = 8;
+  b.grain.softening.ratio = 0.25;  // lambda_T = 2
+  const double s45 = std::pow(std::sqrt(0.5), 2.0);
+  const std::pair<double, double> cases[] = {{0, 8}, {45, 8 * 2 / (8 * s45 + 2 * s45)}, {90, 2}};
+  for (const auto& [deg, expected] : cases) {
+    sim::Simulation s;
+    stem::build_specimen(s, two_spheres(deg * kDeg), 1e-9, 0, stem::MaterialSpec{}, b);
+    REQUIRE(s.bond_model.size() == 1);
+    INFO(deg << " degrees");
+    CHECK(s.bond_model.softening[0] == Approx(expected).epsilon(1e-12));
+    CHECK(s.bond_model.softens);
+  }
+  // left out (ratio 1), every bond has the along-grain value, exactly
+  b.grain.softening.ratio = 1;
+  sim::Simulation s;
+  stem::build_specimen(s, two_spheres(60 * kDeg), 1e-9, 0, stem::MaterialSpec{}, b);
+  CHECK(s.bond_model.softening[0] == 8);
+  // read from a scenario: [bond.across_grain] softening_ratio is lambda_T itself
+  const std::string path = (std::filesystem::temp_directory_path() / "stemcut_test_lambda_T.toml").string();
+  {  // the wood set with lambda_L = 8 and lambda_T = 2 added to its tables
+    std::ifstream in("scenarios/parameters/wood.toml");
+    std::ofstream f(path);
+    for (std::string line; std::getline(in, line);) {
+      f << line << "\n";
+      if (line.rfind("[bond] ", 0) == 0) f << "softening_ratio = 8\n";
+      if (line.rfind("[bond.across_grain] ", 0) == 0) f << "softening_ratio = 2\n";
+    }
+  }
+  scenario::ScenarioReader r("scenarios/tests/reduced/compression.toml");
+  r.overlay_parameters(path);
+  const auto setup = scenario::read_lab_setup(r);
+  CHECK(setup.bond.softening == 8);
+  CHECK(setup.bond.grain.softening.ratio == 0.25);
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("Grain: the break event carries the bond's angle to the grain", "[grain]") {
@@ -269,11 +310,7 @@ TEST_CASE("Wood derivation: the virtual test of the derived lattice meets E_L an
   CHECK(d.bond.sigma_max == Approx(d.bond.kn * 1.0204e-3 * M * (2.341e-3 + 0.5e-3) / (d.moduli.E_L * J)).epsilon(0.002));
 }
 
-#include <filesystem>
-#include <fstream>
-
 #include "studies/calibration_runs.hpp"
-#include "scenario/lab_scenario.hpp"
 
 TEST_CASE("Calibration factors: the across-grain ratios and the softening ratio are factors a calibration can set", "[grain][input]") {
   for (const char* sym : {"kn_T", "ks_T", "sigma_T", "tau_T", "Rb_T", "lambda", "c_crush"}) CHECK_NOTHROW(studies::check_factor_symbol("t", sym));
