@@ -1,17 +1,18 @@
 #!/bin/sh
-# The reduced cut with the joint wood set and a refined band at the blade (issue 14): the stem is
+# The reduced cut with the main job's stem (the tough-fibre joint wood set, since 2026-12-22; the
+# joint wood set before) and a refined band at the blade (issue 14): the stem is
 # severed at the blade, not at the jaws. At least 90 % of the broken bonds lie within 1 mm of the
 # blade's faces (scripts/cut_breaks.py), none nearer the jaws than 1 mm above them (the jaws end at
 # x = -15 mm), and the free end separates. What it does not show: that 90 % would hold unbounded.
 # This band's unbreakable join zone ends 0.9 mm below the blade's stubble face and stops the
-# damage there (100 % at the blade); a band reaching to 0.2 mm above the jaws gives 87 %, its
-# breaks down to x = -13.97 mm (docs/machine.md, "The refined band at the blade"). With the
+# damage there (100 % at the blade, either set); a band reaching to 0.2 mm above the jaws gives 87 %, its
+# breaks down to x = -13.97 mm (the joint wood set; docs/machine.md, "The refined band at the blade"). With the
 # blade's face 3 mm above the jaws no band here can leave the damage unbounded.
 set -eu
 exe="$1"; out="$2"
 rm -rf "$out" && mkdir -p "$out"
 "$exe" run scenarios/tests/reduced/cutting.toml --out "$out" --threads 1 \
-  --parameters scenarios/parameters/joint_wood.toml --set 'stem.band_width="5 mm"' --set stem.band_rings=5 \
+  --parameters scenarios/parameters/joint_wood_tough.toml --set 'stem.band_width="5 mm"' --set stem.band_rings=5 \
   > "$out/run.log_stdout"
 fail() { echo "$1"; cat "$out/run.log_stdout"; exit 1; }
 grep -q 'full separation at' "$out/run.log_stdout" || fail "the free end did not separate"
