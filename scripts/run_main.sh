@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build, and run the main job: the study's three findings tested on the bench, with the
-# tough-fibre joint wood stem (Weibull strength scatter, parameters/joint_wood_tough.toml) resolved at the cut by a refined band
+# tough-fibre joint wood stem (Weibull strength scatter; parameters/joint_wood_tough.toml)
+# resolved at the cut by a refined band
 # (scenarios/compare_edges_band.toml: the flat face and the bevel toward the stubble, the radial
 # angle at 0, 10, 20, 30 and 40 degrees, three repeats of each with their own draws of the scatter,
 # 18 cuts; each run stops 0.5 mm after the cut; 35-41 minutes on 2 cores), then the break maps
