@@ -120,6 +120,9 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   b.grain.softening.ratio = across / b.softening;
   b.grain.softening.exponent = r.number("bond.hankinson_exponent.softening", 2.0, {0, 10, true, false});
   b.compressive_strength_ratio = r.number("bond.compressive_strength_ratio", 0.0, {0, 20, false, false});
+  // phi_b: Mohr-Coulomb in the bond's shear strength (docs/physics.md, "Bond friction"); below 60
+  // degrees (tan 60 = 1.73, beyond any wood or rock bond's reported friction)
+  b.friction_angle = r.quantity("bond.friction_angle", Dim::angle, 0.0, {0, 60 * sim::kPi / 180, false, true});
   read_grain(r, b.grain);
   b.scatter_seed = static_cast<std::uint64_t>(r.integer("bond.scatter_seed", 1, 0, 2147483647));
   // The bond values belong to the stem packing's sphere size unless the file says otherwise; a

@@ -34,6 +34,7 @@ struct BondKernelArgs {
   std::uint8_t* intact;
   const std::uint8_t* held;  // null, or 1 per bond that is passed by (held rigidly: update_bonds)
   double dt;
+  double tan_friction;       // BondModel::tan_friction (0: the shear strength ignores compression)
 };
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it

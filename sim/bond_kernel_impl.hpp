@@ -209,7 +209,15 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V t_shear = norm(f_t) * inv_area, t_twist = vabs(m_n) * load<V>(a.rb_J, k0);
   const V sigma = s_pull + s_bend;
   const V tau = t_shear + t_twist;
-  const V rs = sigma * load<V>(a.inv_smax, k0), rt = tau * load<V>(a.inv_tmax, k0);
+  const V rs = sigma * load<V>(a.inv_smax, k0);
+  V rt = tau * load<V>(a.inv_tmax, k0);
+  if (a.tan_friction > 0) {
+    // Mohr-Coulomb (docs/physics.md, "Bond friction"): a compressed bond holds more shear,
+    // tau_c = tau_max + tan phi_b max(0, F_n / A), so
+    // tau / tau_c = rt / (1 + tan phi_b max(0, F_n / A) / tau_max).
+    const V push = f_n > splat<V>(0.0) ? f_n * inv_area : splat<V>(0.0);
+    rt = rt / (splat<V>(1.0) + (splat<V>(a.tan_friction) * push) * load<V>(a.inv_tmax, k0));
+  }
   // Brittle: broken once sigma > sigma_max or tau > tau_max. Softening (docs/physics.md, "Bond
   // softening"): with r = max(sigma / sigma_max, tau / tau_max) on the elastic (undamaged)
   // stresses, the carried stress follows the strength down a line to zero at r = lambda:

@@ -21,20 +21,25 @@ int BondModel::add(int a, int b, const BondParams& p) {
   if (p.softening > 1) softens = true;
   inv_sigma_c_max.push_back(p.sigma_c_max > 0 ? 1.0 / p.sigma_c_max : 0.0);
   if (p.sigma_c_max > 0) crushes = true;
-  const double r2 = p.radius * p.radius;
-  area.push_back(kPi * r2);             // A = pi R_B^2
-  inertia.push_back(kPi * r2 * r2 / 4);  // I = pi R_B^4 / 4 (bending)
-  polar.push_back(kPi * r2 * r2 / 2);    // J = pi R_B^4 / 2 (twist)
-  knA.push_back(p.kn * area.back());
-  ksA.push_back(p.ks * area.back());
-  knI.push_back(p.kn * inertia.back());
-  ksJ.push_back(p.ks * polar.back());
-  inv_area.push_back(1.0 / area.back());
-  rb_over_I.push_back(p.radius / inertia.back());
-  rb_over_J.push_back(p.radius / polar.back());
+  const int k = size() - 1;
+  const double A = area(k), I = inertia(k), J = polar(k);  // from radius[k]
+  knA.push_back(p.kn * A);
+  ksA.push_back(p.ks * A);
+  knI.push_back(p.kn * I);
+  ksJ.push_back(p.ks * J);
+  inv_area.push_back(1.0 / A);
+  rb_over_I.push_back(p.radius / I);
+  rb_over_J.push_back(p.radius / J);
   inv_sigma_max.push_back(1.0 / p.sigma_max);
   inv_tau_max.push_back(1.0 / p.tau_max);
-  return size() - 1;
+  return k;
+}
+
+void BondModel::reserve(int n) {
+  for (auto* v : {&i, &j}) v->reserve(n);
+  for (auto* v : {&kn, &ks, &sigma_max, &tau_max, &radius, &grain_angle, &softening, &inv_sigma_c_max, &knA, &ksA,
+                  &knI, &ksJ, &inv_area, &rb_over_I, &rb_over_J, &inv_sigma_max, &inv_tau_max})
+    v->reserve(n);
 }
 
 void BondModel::set_damping(double zeta, const ParticleModel& pm) {
@@ -76,14 +81,15 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
   std::vector<std::pair<int, int>> pairs;
   NeighborGrid grid;
   grid.build(ps.x, pm.radius, std::max(0.0, (factor - 1) * 2 * rmax), pairs);
-  int made = 0;
-  for (auto [a, b] : pairs) {
+  auto bonded = [&](int a, int b) {
     const double cut = factor * (pm.radius[a] + pm.radius[b]);
-    if ((ps.x[b] - ps.x[a]).squaredNorm() < cut * cut) {
-      bonds.add(a, b, params_for(a, b));
-      ++made;
-    }
-  }
+    return (ps.x[b] - ps.x[a]).squaredNorm() < cut * cut;
+  };
+  int made = 0;
+  for (auto [a, b] : pairs) made += bonded(a, b);
+  bonds.reserve(bonds.size() + made);
+  for (auto [a, b] : pairs)
+    if (bonded(a, b)) bonds.add(a, b, params_for(a, b));
   bonds.build_csr(pm.size());
   return made;
 }
@@ -116,10 +122,10 @@ double bond_energy(const BondModel& m, const BondState& b) {
   for (int k = 0; k < m.size(); ++k) {
     if (!b.intact[k]) continue;
     const double keep = b.damage.empty() ? 1.0 : 1.0 - b.damage[k];
-    const double normal = b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area[k]);
-    e += (b.fn[k] > 0 ? normal : keep * normal) + keep * (b.ft[k].squaredNorm() / (2 * m.ks[k] * m.area[k]) +
-         b.mn[k] * b.mn[k] / (2 * m.ks[k] * m.polar[k]) +
-         b.mt[k].squaredNorm() / (2 * m.kn[k] * m.inertia[k]));
+    const double normal = b.fn[k] * b.fn[k] / (2 * m.kn[k] * m.area(k));
+    e += (b.fn[k] > 0 ? normal : keep * normal) + keep * (b.ft[k].squaredNorm() / (2 * m.ks[k] * m.area(k)) +
+         b.mn[k] * b.mn[k] / (2 * m.ks[k] * m.polar(k)) +
+         b.mt[k].squaredNorm() / (2 * m.kn[k] * m.inertia(k)));
   }
   return e;
 }

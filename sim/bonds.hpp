@@ -41,11 +41,30 @@ struct BondModel {
   bool softens = false;                  // any bond with lambda > 1 (else the brittle path)
   std::vector<double> inv_sigma_c_max;   // 1 / BondParams::sigma_c_max (0 = no compressive failure)
   bool crushes = false;                  // any bond with a compressive strength
-  std::vector<double> area, inertia, polar;  // A, I, J
+  // tan phi_b of the bonds' shear strength under compression (docs/physics.md, "Bond friction"):
+  // tau_c = tau_max + tan phi_b max(0, F_n / A), F_n / A the mean normal stress, compression
+  // positive (Mohr-Coulomb; Itasca PFC's linear parallel bond, its friction angle). 0 = none:
+  // the shear strength does not depend on the normal stress (Potyondy & Cundall 2004).
+  double tan_friction = 0;
+  // A, I, J of bond k, from its disk radius by the expressions add() used for the products below
+  // (the same operations in the same order: the same bits), so that they need no arrays of their own.
+  double area(int k) const { return kPi * (radius[k] * radius[k]); }  // A = pi R_B^2
+  double inertia(int k) const {  // I = pi R_B^4 / 4 (bending)
+    const double r2 = radius[k] * radius[k];
+    return kPi * r2 * r2 / 4;
+  }
+  double polar(int k) const {  // J = pi R_B^4 / 2 (twist)
+    const double r2 = radius[k] * radius[k];
+    return kPi * r2 * r2 / 2;
+  }
   // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau)
   std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
   int size() const { return static_cast<int>(i.size()); }
   int add(int a, int b, const BondParams& p);
+  // Room for n bonds in all (create_bonds counts them first): the arrays are then allocated once,
+  // at their final size, instead of doubling (whose spare capacity, up to half of each array,
+  // would stay for the whole run).
+  void reserve(int n);
   // Viscous bond damping (0 = none): c = 2 zeta sqrt(k m*) on each of the four springs, with
   // m* and I* the reduced mass and inertia of the pair. Internal forces (action = reaction),
   // so unlike local damping they never act on the specimen as a whole.

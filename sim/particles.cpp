@@ -2,6 +2,11 @@
 
 namespace sim {
 
+void ParticleModel::reserve(int n) {
+  id.reserve(n); radius.reserve(n); mass.reserve(n); inv_mass.reserve(n);
+  inertia.reserve(n); inv_inertia.reserve(n); material.reserve(n); tag.reserve(n);
+}
+
 int ParticleModel::add(std::int64_t pid, double r, double density, int mat, std::uint8_t tg) {
   if (!(r > 0)) throw UserError("particle radius must be positive, got " + std::to_string(r));
   const double m = density * 4.0 / 3.0 * kPi * r * r * r;

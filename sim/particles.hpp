@@ -23,6 +23,9 @@ struct ParticleModel {
   int size() const { return static_cast<int>(radius.size()); }
   // Adds a solid sphere of the given density; returns its index.
   int add(std::int64_t pid, double r, double density, int mat, std::uint8_t tg);
+  // Room for n particles in all, so that n add()s allocate once (not by doubling, whose spare
+  // capacity would stay for the whole run).
+  void reserve(int n);
   // Holds a particle in place (a clamp): it keeps its mass for contact laws but never moves.
   void fix(int i) { inv_mass[i] = 0; inv_inertia[i] = 0; }
   void fix_translation(int i) { inv_mass[i] = 0; }  // held in place, free to turn

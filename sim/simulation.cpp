@@ -58,11 +58,11 @@ TimeStepReport Simulation::stable_time_step() const {
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   for (int b = 0; b < bond_model.size(); ++b) {
     const int i = bond_model.i[b], j = bond_model.j[b];
-    const double A = bond_model.area[b];
+    const double A = bond_model.area(b);
     const double half = 0.5 * (state.x[j] - state.x[i]).norm();
     const double k_lin = (bond_model.kn[b] + bond_model.ks[b]) * A;
-    const double k_rot = bond_model.kn[b] * bond_model.inertia[b] +
-                         bond_model.ks[b] * bond_model.polar[b] +
+    const double k_rot = bond_model.kn[b] * bond_model.inertia(b) +
+                         bond_model.ks[b] * bond_model.polar(b) +
                          bond_model.ks[b] * A * half * half;
     kt[i] += k_lin; kt[j] += k_lin;
     kr[i] += k_rot; kr[j] += k_rot;

@@ -15,7 +15,7 @@ double affine_bond_energy(const sim::BondModel& b, const sim::ParticleState& s, 
   const sim::Vec3 en = eps * n;
   const double normal = n.dot(en);
   const sim::Vec3 tangential = en - normal * n;
-  return b.area[k] * L * L * (b.kn[k] * normal * normal + b.ks[k] * tangential.squaredNorm());
+  return b.area(k) * L * L * (b.kn[k] * normal * normal + b.ks[k] * tangential.squaredNorm());
 }
 
 double affine_energy_density(const sim::BondModel& b, const sim::ParticleState& s, const Eigen::Matrix3d& eps,

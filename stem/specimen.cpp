@@ -3,6 +3,7 @@
 #include "stem/lattice_transfer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace stem {
@@ -12,7 +13,7 @@ double affine_axial_modulus(const sim::BondModel& b, const sim::ParticleState& s
   for (int k = 0; k < b.size(); ++k) {
     const sim::Vec3 d = s.x[b.j[k]] - s.x[b.i[k]];
     const double L2 = d.squaredNorm(), nx2 = d.x() * d.x() / L2;
-    sum += b.area[k] * L2 * (b.kn[k] * nx2 * nx2 + b.ks[k] * nx2 * (1 - nx2));
+    sum += b.area(k) * L2 * (b.kn[k] * nx2 * nx2 + b.ks[k] * nx2 * (1 - nx2));
   }
   return sum / volume;
 }
@@ -25,7 +26,7 @@ double affine_axial_modulus_in(const sim::BondModel& b, const sim::ParticleState
     if (xi.x() < x_lo || xi.x() > x_hi || xj.x() < x_lo || xj.x() > x_hi) continue;
     const sim::Vec3 d = xj - xi;
     const double L2 = d.squaredNorm(), nx2 = d.x() * d.x() / L2;
-    sum += b.area[k] * L2 * (b.kn[k] * nx2 * nx2 + b.ks[k] * nx2 * (1 - nx2));
+    sum += b.area(k) * L2 * (b.kn[k] * nx2 * nx2 + b.ks[k] * nx2 * (1 - nx2));
   }
   return sum / (section_area * (x_hi - x_lo));
 }
@@ -100,6 +101,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   info.particle_density = sphere_density(mat.stem.density);
   info.z_min = 1e300;
   info.z_max = -1e300;
+  s.model.reserve(s.model.size() + static_cast<int>(p.sites.size()));
   for (size_t k = 0; k < p.sites.size(); ++k) {
     const auto& site = p.sites[k];
     const int m = tissue_material[site.tissue];
@@ -158,6 +160,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
         return q;
       });
   s.bond_model.set_damping(bond.damping_ratio, s.model);
+  s.bond_model.tan_friction = std::tan(bond.friction_angle);
   s.bonds.init(s.bond_model, s.state);
   info.particles = s.model.size();
   double x_lo = 1e300, x_hi = -1e300;

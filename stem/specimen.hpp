@@ -32,6 +32,9 @@ struct BondSpec {
   // Every bond's compressive strength as a multiple of its own tensile strength (after Hankinson
   // and the scatter; sim::BondParams::sigma_c_max): 0 = no compressive failure.
   double compressive_strength_ratio = 0;
+  // The bonds' friction angle phi_b, rad (sim::BondModel::tan_friction): a compressed bond's
+  // shear strength rises by tan phi_b x its mean normal stress. 0 = none.
+  double friction_angle = 0;
   // The particle radius these values belong to (m; 0 = the packing's own). A packing of
   // spheres of radius r gets k_n, k_s x (reference_radius / r) and an absolute disk radius
   // x (r / reference_radius), strengths unchanged: a geometrically similar bonded lattice

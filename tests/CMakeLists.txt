@@ -147,14 +147,15 @@ add_test(NAME cli.run_with_a_parameter_file_is_that_scenario
   COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/compression.toml --parameters scenarios/parameters/isotropic.toml --threads 1 --out '${ISO_PAR_OUT}' >/dev/null 2>&1 && cmp '${ISO_PAR_OUT}/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve.csv'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-# The stem as wood: a bad grain ratio, Hankinson exponent, Weibull shape, softening or compressive strength ratio is one clear error naming
+# The stem as wood: a bad grain ratio, Hankinson exponent, Weibull shape, softening or compressive strength ratio or friction angle is one clear error naming
 # the file and the key, before any output exists.
 foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' = 1.5: out of range: must be > 0 and <= 1"
                       "bad_hankinson_exponent|bond.hankinson_exponent.shear_strength' = 0: out of range: must be > 0"
                       "bad_weibull_shape|tissue.phloem.weibull_shape' = -2: out of range: must be > 0"
                       "bad_softening_ratio|bond.softening_ratio' = 0.5: out of range: must be >= 1 and <= 20"
                       "bad_across_grain_softening|bond.across_grain.softening_ratio' = 6: out of range: must be >= 1 and <= 4"
-                      "bad_compressive_strength_ratio|bond.compressive_strength_ratio' = -1: out of range: must be >= 0 and <= 20")
+                      "bad_compressive_strength_ratio|bond.compressive_strength_ratio' = -1: out of range: must be >= 0 and <= 20"
+                      "bad_friction_angle|bond.friction_angle' = '75 deg': out of range: must be >= 0 rad and < 1.0472 rad")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 message)

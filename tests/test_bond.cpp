@@ -56,7 +56,7 @@ TEST_CASE("Bond: an axial pull breaks when F/A reaches sigma_max", "[bond]") {
   b.ps.v[1] = {1e-3, 0, 0};
   double s, t;
   const auto e = run_to_break(b, s, t);
-  const double A = b.bm.area[0];
+  const double A = b.bm.area(0);
   const double force_at_break = -b.bs.fn[0];  // the last force, tension positive
   CHECK(e.mode == sim::BreakMode::tension);
   CHECK(force_at_break / A == Approx(2e8).epsilon(0.005));
@@ -82,7 +82,7 @@ TEST_CASE("Bond: with a compressive strength, an axial push breaks at F/A = sigm
     CHECK(e.mode == sim::BreakMode::compression);
     CHECK(e.dominant == sim::BreakTerm::push);
     // the last force before the break, compression positive: sigma_c,max, within one step's increment
-    const double A = b.bm.area[0];
+    const double A = b.bm.area(0);
     CHECK(b.bs.fn[0] / A == Approx(3e8).epsilon(0.005));
     CHECK(e.sigma == Approx(-3e8).epsilon(0.005));  // the tensile stress at break, negative
     // the shortening at break is sigma_c,max / k_n
@@ -105,7 +105,7 @@ TEST_CASE("Bond: a pure bending moment breaks at |M| R_B / I = sigma_max", "[bon
   double s, t;
   const auto e = run_to_break(b, s, t);
   CHECK(e.mode == sim::BreakMode::tension);
-  const double I = b.bm.inertia[0], R = b.bm.radius[0];
+  const double I = b.bm.inertia(0), R = b.bm.radius[0];
   CHECK(I == Approx(sim::kPi * std::pow(R, 4) / 4));
   CHECK(e.sigma == Approx(2e8).epsilon(0.005));
   CHECK(s == Approx(2e8).epsilon(0.005));
@@ -118,9 +118,9 @@ TEST_CASE("Bond: twist breaks at |M_n| R_B / J = tau_max, shear at |F_t| / A = t
     double s, t;
     const auto e = run_to_break(b, s, t);
     CHECK(e.mode == sim::BreakMode::shear);
-    CHECK(b.bm.polar[0] == Approx(sim::kPi * std::pow(b.bm.radius[0], 4) / 2));
+    CHECK(b.bm.polar(0) == Approx(sim::kPi * std::pow(b.bm.radius[0], 4) / 2));
     CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
-    CHECK(std::abs(b.bs.mn[0]) * b.bm.radius[0] / b.bm.polar[0] == Approx(1.5e8).epsilon(0.005));
+    CHECK(std::abs(b.bs.mn[0]) * b.bm.radius[0] / b.bm.polar(0) == Approx(1.5e8).epsilon(0.005));
   }
   {
     Pair b(params());
@@ -130,6 +130,50 @@ TEST_CASE("Bond: twist breaks at |M_n| R_B / J = tau_max, shear at |F_t| / A = t
     CHECK(e.mode == sim::BreakMode::shear);
     CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
     CHECK(t == Approx(1.5e8).epsilon(0.005));
+  }
+}
+
+TEST_CASE("Bond: with a friction angle, a compressed bond breaks in shear at tau_max + tan phi F_n / A, a pulled one at tau_max", "[bond][friction]") {
+  const double tan_phi = 0.5;
+  // Pushed to F_n / A = 1e8 Pa (a shortening of 1e8 / k_n in 1,000 steps), then sheared sideways.
+  {
+    Pair b(params());
+    b.bm.tan_friction = tan_phi;
+    b.ps.v[1] = {-0.1, 0, 0};
+    for (long k = 1; k <= 1000; ++k) REQUIRE_FALSE(b.step(k));
+    const double A = b.bm.area(0);
+    CHECK(b.bs.fn[0] / A == Approx(1e8).epsilon(0.01));
+    b.ps.v[1] = {0, 1e-3, 0};
+    double s, t;
+    const auto e = run_to_break(b, s, t);
+    CHECK(e.mode == sim::BreakMode::shear);
+    // the shear turns the bond and eases its push a little: the strength is that of the push at break
+    const double push = b.bs.fn[0] / A;
+    CHECK(push > 0.8e8);
+    CHECK(e.tau == Approx(1.5e8 + tan_phi * push).epsilon(0.005));
+    CHECK(e.tau > 1.25 * 1.5e8);  // well above tau_max: the friction term is what held it
+  }
+  // Pulled to -F_n / A = 0.5e8 Pa (a quarter of sigma_max), then sheared: tension takes nothing off.
+  {
+    Pair b(params());
+    b.bm.tan_friction = tan_phi;
+    b.ps.v[1] = {0.1, 0, 0};
+    for (long k = 1; k <= 500; ++k) REQUIRE_FALSE(b.step(k));
+    b.ps.v[1] = {0, 1e-3, 0};
+    double s, t;
+    const auto e = run_to_break(b, s, t);
+    CHECK(e.mode == sim::BreakMode::shear);
+    CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
+  }
+  // Without it (tan phi = 0, the default) the same push changes nothing: the break at tau_max.
+  {
+    Pair b(params());
+    b.ps.v[1] = {-0.1, 0, 0};
+    for (long k = 1; k <= 1000; ++k) REQUIRE_FALSE(b.step(k));
+    b.ps.v[1] = {0, 1e-3, 0};
+    double s, t;
+    const auto e = run_to_break(b, s, t);
+    CHECK(e.tau == Approx(1.5e8).epsilon(0.005));
   }
 }
 
@@ -175,9 +219,9 @@ TEST_CASE("Bond: A, I and J are the disk's, by a numerical integration over it (
       I += y * y * dA;
       J += r * r * dA;
     }
-  CHECK(b.bm.area[0] == Approx(A).epsilon(1e-5));
-  CHECK(b.bm.inertia[0] == Approx(I).epsilon(1e-5));
-  CHECK(b.bm.polar[0] == Approx(J).epsilon(1e-5));
+  CHECK(b.bm.area(0) == Approx(A).epsilon(1e-5));
+  CHECK(b.bm.inertia(0) == Approx(I).epsilon(1e-5));
+  CHECK(b.bm.polar(0) == Approx(J).epsilon(1e-5));
   // and a pure bending moment breaks the bond at M = sigma_max I / R with that I
   b.ps.w[1] = {0, 0, 1.0};
   b.ps.w[0] = {0, 0, -1.0};

@@ -25,8 +25,8 @@ struct Block {
 
 // 9 x 9 x 7 spheres of 0.5 mm on a 1 mm grid, bonded to their face and edge neighbours; a third
 // of the bonds soften (lambda 2), the rest are brittle; a fifth have a compressive strength;
-// bond damping on.
-Block make_block() {
+// bond damping on; tan_phi the bonds' friction (BondModel::tan_friction).
+Block make_block(double tan_phi) {
   Block b;
   const double r = 0.5e-3;
   for (int i = 0; i < 9; ++i)
@@ -48,6 +48,7 @@ Block make_block() {
     return p;
   });
   b.bm.set_damping(0.1, b.pm);
+  b.bm.tan_friction = tan_phi;
   b.bs.init(b.bm, b.ps);
   return b;
 }
@@ -108,7 +109,8 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 
 TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads", "[bond][kernel]") {
   const long steps = 150;
-  Block ref = make_block();
+  const double tan_phi = GENERATE(0.0, 0.4);  // without and with the friction term of the shear strength
+  Block ref = make_block(tan_phi);
   REQUIRE(ref.bm.size() % 8 != 0);  // the ranges end in a scalar tail too
   run(ref, 1, 1, steps);
   // the comparison covers breaks, damage and intact bonds alike
@@ -126,6 +128,11 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
   for (const auto& e : ref.events) crushed += e.mode == sim::BreakMode::compression;
   INFO("crushed " << crushed);
   REQUIRE(crushed > 5);
+  if (tan_phi > 0) {  // the friction term changes which bonds break or soften: the path is exercised
+    Block plain = make_block(0.0);
+    run(plain, 1, 1, steps);
+    REQUIRE_FALSE((same_bits(plain.bs.intact, ref.bs.intact) && same_bits(plain.bs.damage, ref.bs.damage)));
+  }
   std::vector<int> lanes = {1, 4, 8};
   for (int l : lanes) {
     if (l > sim::widest_bond_kernel_lanes()) {
@@ -134,7 +141,7 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
     }
     for (int t : {1, 2}) {
       if (l == 1 && t == 1) continue;
-      Block b = make_block();
+      Block b = make_block(tan_phi);
       run(b, l, t, steps);
       INFO("lanes " << l << ", threads " << t);
       CHECK(same_bits(b.bs.fn, ref.bs.fn));

@@ -47,7 +47,7 @@ struct Pulled {
 TEST_CASE("Bond softening: the force follows the bilinear law, the work to break is F0 lambda delta0 / 2", "[bond][softening]") {
   const double lambda = 3.0;
   Pulled b(lambda);
-  const double A = b.bm.area[0], F0 = sigma0 * A, d0 = sigma0 / kn;
+  const double A = b.bm.area(0), F0 = sigma0 * A, d0 = sigma0 / kn;
   double work = 0, peak = 0, last_f = 0;
   double worst = 0;  // the largest departure from the closed form, as a fraction of F0
   bool broke = false;
@@ -75,7 +75,7 @@ TEST_CASE("Bond softening: the force follows the bilinear law, the work to break
 TEST_CASE("Bond softening: unloading goes along the secant, compression passes in full, the damage stays", "[bond][softening]") {
   const double lambda = 3.0;
   Pulled b(lambda);
-  const double A = b.bm.area[0], F0 = sigma0 * A, d0 = sigma0 / kn;
+  const double A = b.bm.area(0), F0 = sigma0 * A, d0 = sigma0 / kn;
   while (b.opening() < 2 * d0) REQUIRE_FALSE(b.step(speed));
   // at 2 delta_0 the force is F0 / 2 and D = 1 - (3 - 2) / (2 x 2) = 0.75
   CHECK(b.force() == Approx(0.5 * F0).epsilon(0.003));

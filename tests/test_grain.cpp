@@ -45,7 +45,7 @@ double pull_to_break(sim::Simulation& s) {
   std::vector<sim::BondBreakEvent> ev;
   double last = 0;
   for (long k = 1; k < 10000000; ++k) {
-    last = -s.bonds.fn[0] / s.bond_model.area[0];
+    last = -s.bonds.fn[0] / s.bond_model.area(0);
     for (int i = 0; i < 2; ++i) s.state.x[i] += s.state.v[i] * dt;
     sim::update_bonds(s.bond_model, s.bonds, s.state, dt, k, k * dt, s.model, ev);
     if (!ev.empty()) return last;
