@@ -29,6 +29,21 @@ set_tests_properties(output.h5py_reads_layout PROPERTIES FIXTURES_REQUIRED tiny_
 add_test(NAME output.h5dump_reads_layout COMMAND h5dump -H ${TINY_OUT}/run.h5)
 set_tests_properties(output.h5dump_reads_layout PROPERTIES FIXTURES_REQUIRED tiny_run
   PASS_REGULAR_EXPRESSION "DATASET \"bond_breaks\".*DATASET \"curve\"")
+# Density scaling of the dog-bone (docs/engine.md, "Density scaling"): the reduced tension run at
+# s = 4 passes the rate check (the half-speed peak within 2 %, the true-inertia peak within 1 %:
+# exit 0), and at s = 64 the same check fails (exit 1) and says which limit it missed.
+add_test(NAME cli.scaled_tension_passes_the_rate_check
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/tension.toml --set solver.mass_scaling=4 --rate-check
+          --threads 1 --out ${PROJECT_BINARY_DIR}/test_out/tension_scaled_4
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.scaled_tension_passes_the_rate_check PROPERTIES
+  PASS_REGULAR_EXPRESSION "QUASI-STATIC.*SCALING HARMLESS")
+add_test(NAME cli.overscaled_tension_fails_the_rate_check
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/tension.toml --set solver.mass_scaling=64 --rate-check \
+                 --threads 1 --out '${PROJECT_BINARY_DIR}/test_out/tension_scaled_64'; echo \"exit $?\""
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.overscaled_tension_fails_the_rate_check PROPERTIES
+  PASS_REGULAR_EXPRESSION "scaling changes the result: lower solver.mass_scaling.*exit 1")
 add_test(NAME cli.bad_unit_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bad_unit.toml: key 'test.speed' = 'fast': 'fast' does not start with a number"
           ${PROJECT_BINARY_DIR}/stemcut run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_unit.toml
