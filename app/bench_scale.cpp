@@ -2,7 +2,8 @@
 // scenario's packing (cells of ~1.66 mm^2, layers 1.02 mm apart, spheres of 0.5 mm) grown
 // by a factor c in diameter and length, about 1.7e3, 1.3e4, 1e5 and 1e6 spheres; each stepped
 // free (no rig: a rig sized for the 6 mm stem would not fit the others) on 1 and all threads.
-// Prints ns per particle-step, memory per sphere (resident and heap in use), and a forced neighbour rebuild's cost
+// Prints ns per particle-step, memory per sphere (the anonymous resident set, the heap in use, and
+// apart the code paged in), and a forced neighbour rebuild's cost
 // and its share at one rebuild every 100 steps.
 #include <omp.h>
 
@@ -22,12 +23,18 @@ namespace app {
 
 namespace {
 
-// Resident set size of this process, bytes (/proc/self/statm: pages).
-double resident_bytes() {
+// Resident set of this process, bytes (/proc/self/statm: pages): all of it, and its file-backed
+// part (the program's and the libraries' code and read-only data paged in, and shared memory).
+struct Resident {
+  double total = 0, file = 0;
+  double anonymous() const { return total - file; }
+};
+Resident resident_bytes() {
   std::ifstream f("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  f >> pages_total >> pages_resident;
-  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  long pages_total = 0, pages_resident = 0, pages_shared = 0;
+  f >> pages_total >> pages_resident >> pages_shared;
+  const double page = static_cast<double>(sysconf(_SC_PAGESIZE));
+  return {static_cast<double>(pages_resident) * page, static_cast<double>(pages_shared) * page};
 }
 
 // Bytes the allocator has handed out and not yet had back (small blocks and mmapped ones): what
@@ -67,11 +74,11 @@ int cmd_bench_scale(const BenchArgs& a) {
     csv = std::fopen(a.out.c_str(), "w");
     if (!csv) throw sim::UserError("--out " + a.out + ": cannot write");
     std::fprintf(csv, "particles,bonds,threads,steps,wall_s,ns_per_particle_step,bytes_per_sphere,heap_bytes_per_sphere,rebuild_ns_per_particle,"
-                      "rebuild_share_at_1_per_100_steps\n");
+                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere\n");
   }
   std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
-  std::printf("%10s %9s %7s %6s %9s %14s %12s %12s %14s %14s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
-              "ns/particle-step", "RSS B/sphere", "heap B/sph", "rebuild ns/p", "rebuild share");
+  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
+              "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph");
   for (const Size& z : sizes) {
     stem::LabSetup setup = base;
     if (z.rings > 0) {
@@ -87,7 +94,8 @@ int cmd_bench_scale(const BenchArgs& a) {
     for (int t : threads) {
       setup.solver.threads = t;
       malloc_trim(0);  // what the last configuration freed goes back first
-      const double rss0 = resident_bytes(), heap0 = heap_in_use_bytes();
+      const Resident rss0 = resident_bytes();
+      const double heap0 = heap_in_use_bytes();
       stem::LabRig rig = stem::start_stem_rig(setup);
       sim::Simulation& s = *rig.sim;
       s.prepare();
@@ -95,7 +103,11 @@ int cmd_bench_scale(const BenchArgs& a) {
       // some 2e7 particle-steps per configuration, at least 20 steps
       const long steps = std::max(20L, std::lround(2e7 / n));
       for (long k = 0; k < std::max(2L, steps / 10); ++k) s.step();
-      const double bytes = (resident_bytes() - rss0) / n, heap = (heap_in_use_bytes() - heap0) / n;
+      // the memory the stem holds: the anonymous resident set's growth (heap, stacks, the
+      // allocator's slack); the file-backed growth apart (code paged in on first use: not per sphere)
+      const Resident rss1 = resident_bytes();
+      const double bytes = (rss1.anonymous() - rss0.anonymous()) / n, heap = (heap_in_use_bytes() - heap0) / n;
+      const double code = (rss1.file - rss0.file) / n;
       const auto t0 = std::chrono::steady_clock::now();
       for (long k = 0; k < steps; ++k) s.step();
       const double wall = seconds_since(t0);
@@ -105,12 +117,12 @@ int cmd_bench_scale(const BenchArgs& a) {
       for (int k = 0; k < rebuilds; ++k) s.force_rebuild();
       const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
       const double share = rebuild_ns / (rebuild_ns + 100 * ns);
-      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %12.0f %12.0f %14.1f %13.1f %%\n", n, s.bond_model.size(), t, steps, wall, ns,
-                  bytes, heap, rebuild_ns, 100 * share);
+      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f\n", n, s.bond_model.size(), t, steps, wall,
+                  ns, bytes, heap, rebuild_ns, 100 * share, code);
       std::fflush(stdout);
       if (csv)
-        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f\n", n, s.bond_model.size(), t, steps, wall, ns, bytes,
-                     heap, rebuild_ns, share);
+        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f\n", n, s.bond_model.size(), t, steps, wall, ns, bytes,
+                     heap, rebuild_ns, share, code);
     }
   }
   if (csv) {

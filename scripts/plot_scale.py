@@ -28,7 +28,7 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     am.set_xlabel("spheres")
-    am.set_ylabel("resident bytes per sphere")
+    am.set_ylabel("anonymous resident bytes per sphere")
     am.axhline(2048, color="grey", ls="--", lw=1, label="2 kB")
     am.set_title("memory per sphere")
     am.grid(True, which="both", alpha=0.3)

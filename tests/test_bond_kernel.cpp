@@ -54,13 +54,16 @@ Block make_block(double tan_phi) {
 }
 
 // A smooth, deterministic velocity and spin field: a stretch along x growing in time, plus a
-// shear wave and a spin wave, so bonds stretch, bend, twist and shear.
+// shear wave and a spin wave, so bonds stretch, bend, twist and shear. Played at a pace of
+// kPace (v(x, t) -> kPace v(x, kPace t)): the same path, so that the 1,000 steps of the test take
+// the block as far as 150 steps at full pace, where a fair share of the bonds has broken.
+constexpr double kPace = 0.15;
 void impose_motion(Block& b, long step) {
-  const double t = step * 1e-7;
+  const double t = kPace * step * 1e-7, s = kPace;
   for (int p = 0; p < b.pm.size(); ++p) {
     const Vec3& x = b.ps.x[p];
-    b.ps.v[p] = Vec3(8 * x.x() * (1 + 2e4 * t), 0.1 * std::sin(2000 * x.z() + 7e4 * t), 0.2 * std::cos(3000 * x.x()));
-    b.ps.w[p] = Vec3(300 * std::sin(1500 * x.y()), 200 * std::cos(2500 * x.z() + 5e4 * t), 100);
+    b.ps.v[p] = s * Vec3(8 * x.x() * (1 + 2e4 * t), 0.1 * std::sin(2000 * x.z() + 7e4 * t), 0.2 * std::cos(3000 * x.x()));
+    b.ps.w[p] = s * Vec3(300 * std::sin(1500 * x.y()), 200 * std::cos(2500 * x.z() + 5e4 * t), 100);
   }
 }
 
@@ -107,8 +110,8 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 }
 }  // namespace
 
-TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads", "[bond][kernel]") {
-  const long steps = 150;
+TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
+  const long steps = 1000;
   const double tan_phi = GENERATE(0.0, 0.4);  // without and with the friction term of the shear strength
   Block ref = make_block(tan_phi);
   REQUIRE(ref.bm.size() % 8 != 0);  // the ranges end in a scalar tail too
