@@ -120,6 +120,10 @@ static void read_bond(ScenarioReader& r, stem::BondSpec& b) {
   b.grain.softening.ratio = across / b.softening;
   b.grain.softening.exponent = r.number("bond.hankinson_exponent.softening", 2.0, {0, 10, true, false});
   b.compressive_strength_ratio = r.number("bond.compressive_strength_ratio", 0.0, {0, 20, false, false});
+  // brittle: the bond breaks at its compressive strength; plateau: it crushes there and stays bonded
+  b.crush_plateau = r.choice("bond.crushing", "brittle", {"brittle", "plateau"}) == "plateau";
+  if (b.crush_plateau && !(b.compressive_strength_ratio > 0))
+    r.fail("bond.crushing", "plateau", "a crushing plateau needs its stress: set bond.compressive_strength_ratio > 0");
   // phi_b: Mohr-Coulomb in the bond's shear strength (docs/physics.md, "Bond friction"); below 60
   // degrees (tan 60 = 1.73, beyond any wood or rock bond's reported friction)
   b.friction_angle = r.quantity("bond.friction_angle", Dim::angle, 0.0, {0, 60 * sim::kPi / 180, false, true});

@@ -35,6 +35,7 @@ struct BondKernelArgs {
   const std::uint8_t* held;  // null, or 1 per bond that is passed by (held rigidly: update_bonds)
   double dt;
   double tan_friction;       // BondModel::tan_friction (0: the shear strength ignores compression)
+  bool crush_plateau;        // BondModel::crush_plateau (with inv_scmax: cap, do not break)
 };
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it

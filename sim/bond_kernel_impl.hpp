@@ -199,12 +199,22 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   // dF_n = -k_n A v_n dt ; dF_t = -k_s A v_t dt ; dM_n = -k_s J w_n dt ; dM_t = -k_n I w_t dt
   // (tangential increments projected onto the new plane, where the stored vectors live)
   const V fn_old = load<V>(a.fn, k0), mn_old = load<V>(a.mn, k0);
-  const V f_n = fn_old - (load<V>(a.knA, k0) * dt) * vn;
+  V f_n = fn_old - (load<V>(a.knA, k0) * dt) * vn;
   f_t = f_t - (load<V>(a.ksA, k0) * dt) * (vt - dot(vt, n) * n);
   const V m_n = mn_old - (load<V>(a.ksJ, k0) * dt) * wn;
   m_t = m_t - (load<V>(a.knI, k0) * dt) * (wt - dot(wt, n) * n);
-  // sigma = -F_n/A + |M_t| R_B / I ; tau = |F_t|/A + |M_n| R_B / J  (tension positive)
   const V inv_area = load<V>(a.inv_area, k0);
+  V rc = {};
+  if (a.inv_scmax && a.crush_plateau) {
+    // Crushing at a plateau (docs/physics.md, "Bond crushing"): the axial compression F_n / A is
+    // capped at sigma_c,max (return mapping of a perfectly plastic spring: the stored force is the
+    // capped one, so an unloading starts from the cap and the excess shortening stays).
+    rc = (f_n * inv_area) * load<V>(a.inv_scmax, k0);
+    const auto capped = rc > splat<V>(1.0);
+    f_n = capped ? f_n / rc : f_n;
+    rc = capped ? splat<V>(1.0) : rc;  // the stress carried: at most the strength (no crushing break)
+  }
+  // sigma = -F_n/A + |M_t| R_B / I ; tau = |F_t|/A + |M_n| R_B / J  (tension positive)
   const V s_pull = -f_n * inv_area, s_bend = norm(m_t) * load<V>(a.rb_I, k0);
   const V t_shear = norm(f_t) * inv_area, t_twist = vabs(m_n) * load<V>(a.rb_J, k0);
   const V sigma = s_pull + s_bend;
@@ -240,8 +250,7 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   }
   // Crushing (docs/physics.md, "Bond crushing"): the compressive extreme-fibre stress
   // F_n / A + |M_t| R_B / I over the compressive strength; brittle, softening or not.
-  V rc = {};
-  if (a.inv_scmax) {
+  if (a.inv_scmax && !a.crush_plateau) {
     rc = (f_n * inv_area + s_bend) * load<V>(a.inv_scmax, k0);
     breaks = m_or(breaks, rc > one);
   }

@@ -161,6 +161,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
       });
   s.bond_model.set_damping(bond.damping_ratio, s.model);
   s.bond_model.tan_friction = std::tan(bond.friction_angle);
+  s.bond_model.crush_plateau = bond.crush_plateau;
   s.bonds.init(s.bond_model, s.state);
   info.particles = s.model.size();
   double x_lo = 1e300, x_hi = -1e300;

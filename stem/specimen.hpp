@@ -32,6 +32,9 @@ struct BondSpec {
   // Every bond's compressive strength as a multiple of its own tensile strength (after Hankinson
   // and the scatter; sim::BondParams::sigma_c_max): 0 = no compressive failure.
   double compressive_strength_ratio = 0;
+  // How a bond fails at that strength: false = it breaks (brittle), true = it crushes at a plateau
+  // (sim::BondModel::crush_plateau). `bond.crushing` = "brittle" | "plateau".
+  bool crush_plateau = false;
   // The bonds' friction angle phi_b, rad (sim::BondModel::tan_friction): a compressed bond's
   // shear strength rises by tan phi_b x its mean normal stress. 0 = none.
   double friction_angle = 0;

@@ -170,7 +170,8 @@ foreach(case IN ITEMS "bad_grain_ratio|bond.across_grain.normal_strength_ratio' 
                       "bad_softening_ratio|bond.softening_ratio' = 0.5: out of range: must be >= 1 and <= 20"
                       "bad_across_grain_softening|bond.across_grain.softening_ratio' = 6: out of range: must be >= 1 and <= 4"
                       "bad_compressive_strength_ratio|bond.compressive_strength_ratio' = -1: out of range: must be >= 0 and <= 20"
-                      "bad_friction_angle|bond.friction_angle' = '75 deg': out of range: must be >= 0 rad and < 1.0472 rad")
+                      "bad_friction_angle|bond.friction_angle' = '75 deg': out of range: must be >= 0 rad and < 1.0472 rad"
+                      "bad_crushing_plateau|bond.crushing' = plateau: a crushing plateau needs its stress")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 message)

@@ -98,6 +98,31 @@ TEST_CASE("Bond: with a compressive strength, an axial push breaks at F/A = sigm
   }
 }
 
+TEST_CASE("Bond: crushing at a plateau caps the axial push at sigma_c,max A, keeps the bond, and keeps the set on unloading", "[bond][crushing]") {
+  sim::BondParams p = params();
+  p.sigma_c_max = 1e8;  // the cap is reached at a shortening of 1e8 / k_n = 1e-5 m
+  Pair b(p);
+  b.bm.crush_plateau = true;
+  const double A = b.bm.area(0), L0 = 1.02e-3;
+  b.ps.v[1] = {-0.1, 0, 0};  // 1e-8 m per step
+  for (long k = 1; k <= 2000; ++k) REQUIRE_FALSE(b.step(k));  // twice the elastic limit's shortening
+  CHECK(b.bs.intact[0] == 1);
+  CHECK(b.bs.fn[0] / A == Approx(1e8).epsilon(1e-9));  // on the plateau
+  CHECK(L0 - (b.ps.x[1] - b.ps.x[0]).norm() == Approx(2e-5).epsilon(1e-6));
+  // unloading is elastic from the cap: half the elastic shortening back, half the cap
+  b.ps.v[1] = {0.1, 0, 0};
+  for (long k = 2001; k <= 2500; ++k) REQUIRE_FALSE(b.step(k));
+  CHECK(b.bs.fn[0] / A == Approx(0.5e8).epsilon(1e-6));
+  // unloaded at a shortening of 2e-5 - 1e-5 m: the crushed 1e-5 m stay
+  for (long k = 2501; k <= 3000; ++k) REQUIRE_FALSE(b.step(k));
+  CHECK(std::abs(b.bs.fn[0] / A) < 1e-6 * 1e8);
+  CHECK(L0 - (b.ps.x[1] - b.ps.x[0]).norm() == Approx(1e-5).epsilon(1e-6));
+  // and it still breaks in tension at sigma_max, from its new length
+  for (long k = 3001; k <= 100000 && b.bs.intact[0]; ++k) b.step(k);
+  CHECK(b.bs.intact[0] == 0);
+  CHECK((b.ps.x[1] - b.ps.x[0]).norm() - (L0 - 1e-5) == Approx(2e8 / 1e13).epsilon(0.01));
+}
+
 TEST_CASE("Bond: a pure bending moment breaks at |M| R_B / I = sigma_max", "[bond]") {
   Pair b(params());
   b.ps.w[1] = {0, 0, 1.0};  // relative rotation about z: bending of a bond along x

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "sim/bond_kernel.hpp"
@@ -25,8 +26,9 @@ struct Block {
 
 // 9 x 9 x 7 spheres of 0.5 mm on a 1 mm grid, bonded to their face and edge neighbours; a third
 // of the bonds soften (lambda 2), the rest are brittle; a fifth have a compressive strength;
-// bond damping on; tan_phi the bonds' friction (BondModel::tan_friction).
-Block make_block(double tan_phi) {
+// bond damping on; tan_phi the bonds' friction (BondModel::tan_friction); plateau: those that
+// crush do so at a plateau (BondModel::crush_plateau) instead of breaking.
+Block make_block(double tan_phi, bool plateau = false) {
   Block b;
   const double r = 0.5e-3;
   for (int i = 0; i < 9; ++i)
@@ -49,6 +51,7 @@ Block make_block(double tan_phi) {
   });
   b.bm.set_damping(0.1, b.pm);
   b.bm.tan_friction = tan_phi;
+  b.bm.crush_plateau = plateau;
   b.bs.init(b.bm, b.ps);
   return b;
 }
@@ -112,8 +115,9 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 
 TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
   const long steps = 1000;
-  const double tan_phi = GENERATE(0.0, 0.4);  // without and with the friction term of the shear strength
-  Block ref = make_block(tan_phi);
+  // the plain kernel, with the friction term of the shear strength, and with crushing at a plateau
+  const auto [tan_phi, plateau] = GENERATE(std::make_pair(0.0, false), std::make_pair(0.4, false), std::make_pair(0.0, true));
+  Block ref = make_block(tan_phi, plateau);
   REQUIRE(ref.bm.size() % 8 != 0);  // the ranges end in a scalar tail too
   run(ref, 1, 1, steps);
   // the comparison covers breaks, damage and intact bonds alike
@@ -130,8 +134,12 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
   int crushed = 0;
   for (const auto& e : ref.events) crushed += e.mode == sim::BreakMode::compression;
   INFO("crushed " << crushed);
-  REQUIRE(crushed > 5);
-  if (tan_phi > 0) {  // the friction term changes which bonds break or soften: the path is exercised
+  if (plateau) {
+    REQUIRE(crushed == 0);  // a bond at the plateau is capped, never broken by crushing
+  } else {
+    REQUIRE(crushed > 5);
+  }
+  if (tan_phi > 0 || plateau) {  // the term changes which bonds break or soften: the path is exercised
     Block plain = make_block(0.0);
     run(plain, 1, 1, steps);
     REQUIRE_FALSE((same_bits(plain.bs.intact, ref.bs.intact) && same_bits(plain.bs.damage, ref.bs.damage)));
@@ -144,7 +152,7 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
     }
     for (int t : {1, 2}) {
       if (l == 1 && t == 1) continue;
-      Block b = make_block(tan_phi);
+      Block b = make_block(tan_phi, plateau);
       run(b, l, t, steps);
       INFO("lanes " << l << ", threads " << t);
       CHECK(same_bits(b.bs.fn, ref.bs.fn));
