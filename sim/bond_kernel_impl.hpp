@@ -206,7 +206,7 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V inv_area = load<V>(a.inv_area, k0);
   V rc = {};
   if (a.inv_scmax && a.crush_plateau) {
-    // Crushing at a plateau (docs/physics.md, "Bond crushing"): the axial compression F_n / A is
+    // Crushing at a plateau (docs/physics.md, "Crushing at a plateau"): the axial compression F_n / A is
     // capped at sigma_c,max (return mapping of a perfectly plastic spring: the stored force is the
     // capped one, so an unloading starts from the cap and the excess shortening stays).
     rc = (f_n * inv_area) * load<V>(a.inv_scmax, k0);

@@ -41,10 +41,11 @@ struct BondModel {
   bool softens = false;                  // any bond with lambda > 1 (else the brittle path)
   std::vector<double> inv_sigma_c_max;   // 1 / BondParams::sigma_c_max (0 = no compressive failure)
   bool crushes = false;                  // any bond with a compressive strength
-  // How a bond fails in compression (docs/physics.md, "Bond crushing"): false = it breaks once its
-  // compressive extreme-fibre stress exceeds sigma_c,max (brittle); true = its axial compression is
-  // capped at sigma_c,max A and it stays bonded (a plateau: perfectly plastic in compression, the
-  // shortening past the cap kept when it unloads; the spheres' contact stiffens it once they touch).
+  // How a bond fails in compression (docs/physics.md, "Bond crushing", "Crushing at a plateau"):
+  // false = it breaks once its compressive extreme-fibre stress exceeds sigma_c,max (brittle);
+  // true = its axial compression is capped at sigma_c,max A and it stays bonded (a plateau:
+  // perfectly plastic in compression, the shortening past the cap kept when it unloads; the
+  // spheres' contact stiffens it once they touch).
   bool crush_plateau = false;
   // tan phi_b of the bonds' shear strength under compression (docs/physics.md, "Bond friction"):
   // tau_c = tau_max + tan phi_b max(0, F_n / A), F_n / A the mean normal stress, compression
