@@ -124,7 +124,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   auto in_join_zone = [&](int a) {
     return p.sites[a].band && (p.sites[a].layer == 0 || p.sites[a].layer == p.band_layers - 1);
   };
-  constexpr double unbreakable = 1e12;  // x the band's strengths: never reached, and finite in run.h5
+  constexpr double unbreakable = kJoinZoneStrengthFactor;
   auto values_for = [&](int a, int b) -> std::pair<const BondSpec*, Factors> {
     if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
     if (p.sites[a].band && p.sites[b].band)
@@ -182,7 +182,10 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
 BondCensus bond_census(const sim::Simulation& s) {
   BondCensus c;
   const auto& b = s.bond_model;
-  int n[3] = {0, 0, 0};
+  // A join-zone bond's strength is a material's times 1e12: above 1e15 Pa, a million times any
+  // wood's strength, a bond is the join zone's.
+  constexpr double kNeverBreaks = 1e15;  // Pa
+  int n[3] = {0, 0, 0}, n_breakable[3] = {0, 0, 0};
   for (int k = 0; k < b.size(); ++k) {
     const int f = static_cast<int>(grain_family(b.grain_angle[k]));
     ++c.by_family[f];
@@ -190,12 +193,19 @@ BondCensus bond_census(const sim::Simulation& s) {
     if (ta > tb) std::swap(ta, tb);
     if (ta < 3 && tb < 3) ++c.by_tissues[ta][tb];
     c.mean_kn[f] += b.kn[k];
+    ++n[f];
+    if (b.sigma_max[k] >= kNeverBreaks) {
+      ++c.never_break;
+      continue;
+    }
     c.mean_sigma[f] += b.sigma_max[k];
     c.mean_tau[f] += b.tau_max[k];
-    ++n[f];
+    ++n_breakable[f];
   }
-  for (int f = 0; f < 3; ++f)
-    if (n[f]) { c.mean_kn[f] /= n[f]; c.mean_sigma[f] /= n[f]; c.mean_tau[f] /= n[f]; }
+  for (int f = 0; f < 3; ++f) {
+    if (n[f]) c.mean_kn[f] /= n[f];
+    if (n_breakable[f]) { c.mean_sigma[f] /= n_breakable[f]; c.mean_tau[f] /= n_breakable[f]; }
+  }
   return c;
 }
 
@@ -209,6 +219,8 @@ std::string describe_census(const BondCensus& c) {
       << " (mean k_n " << c.mean_kn[f] << " N/m^3, sigma " << c.mean_sigma[f] / 1e6 << " MPa, tau "
       << c.mean_tau[f] / 1e6 << " MPa)";
   }
+  if (c.never_break)
+    o << "; " << c.never_break << " of them in the refined band's join zone, which never breaks (not in the strengths' means)";
   o << "\nbonds by tissue pair:";
   bool first = true;
   for (int a = 0; a < 3; ++a)

@@ -83,8 +83,14 @@ struct SpecimenInfo {
 struct BondCensus {
   int by_family[3] = {0, 0, 0};                // GrainFamily
   int by_tissues[3][3] = {{0}};                // [lower tag][higher tag] (Tissue)
-  double mean_kn[3] = {0}, mean_sigma[3] = {0}, mean_tau[3] = {0};  // per family: N/m^3, Pa, Pa
+  // per family: N/m^3, Pa, Pa; the strengths over the bonds that can break (a refined band's join
+  // zone never does: its strengths are x kJoinZoneStrengthFactor, docs/parameters.md)
+  double mean_kn[3] = {0}, mean_sigma[3] = {0}, mean_tau[3] = {0};
+  int never_break = 0;                         // the join zone's bonds, in by_family but not in the strengths' means
 };
+// The factor on the band's strengths of the bonds of its join zone (the joins, and the band's first
+// and last layer): never reached, and finite in run.h5.
+constexpr double kJoinZoneStrengthFactor = 1e12;
 BondCensus bond_census(const sim::Simulation& s);
 std::string describe_census(const BondCensus& c);
 

@@ -210,3 +210,23 @@ TEST_CASE("The band's own bonds soften by the crack band rule, the coarse stem's
   }
   CHECK(coarse_radius / band_radius > 1.5);  // the rule has something to do on this band
 }
+
+TEST_CASE("The bond census leaves the join zone's unbreakable bonds out of the strengths' means", "[band]") {
+  const stem::CylinderSpec g = banded_stem();
+  const auto setup = reduced_bending();
+  sim::Simulation s;
+  stem::build_cylinder_specimen(s, g, setup.materials, setup.bond);
+  int join_zone = 0;
+  for (int k = 0; k < s.bond_model.size(); ++k) join_zone += s.bond_model.sigma_max[k] > 1e15;
+  const stem::BondCensus c = stem::bond_census(s);
+  INFO(stem::describe_census(c));
+  CHECK(join_zone > 0);
+  CHECK(c.never_break == join_zone);
+  CHECK(c.by_family[0] + c.by_family[1] + c.by_family[2] == s.bond_model.size());  // still counted
+  for (int f = 0; f < 3; ++f) {
+    if (!c.by_family[f]) continue;
+    CHECK(c.mean_sigma[f] > 0);
+    CHECK(c.mean_sigma[f] < 1e10);  // a wood's strength, not the join zone's 1e12 x
+    CHECK(c.mean_tau[f] < 1e10);
+  }
+}
