@@ -124,12 +124,11 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
   auto in_join_zone = [&](int a) {
     return p.sites[a].band && (p.sites[a].layer == 0 || p.sites[a].layer == p.band_layers - 1);
   };
-  constexpr double unbreakable = kJoinZoneStrengthFactor;
   auto values_for = [&](int a, int b) -> std::pair<const BondSpec*, Factors> {
     if (!band || (!p.sites[a].band && !p.sites[b].band)) return {&bond, {}};
     if (p.sites[a].band && p.sites[b].band)
-      return {&band->band.bond, {1, 1, in_join_zone(a) || in_join_zone(b) ? unbreakable : 1.0}};
-    return {&band->band.bond, {band->interface_factor, band->interface_factor, unbreakable}};
+      return {&band->band.bond, {1, 1, in_join_zone(a) || in_join_zone(b) ? kJoinZoneStrengthFactor : 1.0}};
+    return {&band->band.bond, {band->interface_factor, band->interface_factor, kJoinZoneStrengthFactor}};
   };
   info.bonds = sim::create_bonds(
       s.bond_model, s.model, s.state, bond.contact_radius_factor, [&](int a, int b) {
@@ -182,9 +181,9 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
 BondCensus bond_census(const sim::Simulation& s) {
   BondCensus c;
   const auto& b = s.bond_model;
-  // A join-zone bond's strength is a material's times 1e12: above 1e15 Pa, a million times any
-  // wood's strength, a bond is the join zone's.
-  constexpr double kNeverBreaks = 1e15;  // Pa
+  // A join-zone bond's strength is a material's times kJoinZoneStrengthFactor: any strength above
+  // that factor times 1 kPa (far below any wood's) is the join zone's.
+  constexpr double kNeverBreaks = kJoinZoneStrengthFactor * 1e3;  // Pa
   int n[3] = {0, 0, 0}, n_breakable[3] = {0, 0, 0};
   for (int k = 0; k < b.size(); ++k) {
     const int f = static_cast<int>(grain_family(b.grain_angle[k]));

@@ -214,10 +214,17 @@ TEST_CASE("The band's own bonds soften by the crack band rule, the coarse stem's
 TEST_CASE("The bond census leaves the join zone's unbreakable bonds out of the strengths' means", "[band]") {
   const stem::CylinderSpec g = banded_stem();
   const auto setup = reduced_bending();
+  const stem::Packing p = stem::pack_cylinder(g);
   sim::Simulation s;
   stem::build_cylinder_specimen(s, g, setup.materials, setup.bond);
+  // the join zone from the packing (docs/parameters.md): the joins, and every bond touching the
+  // band's first or last layer
+  auto edge_layer = [&](int a) { return p.sites[a].band && (p.sites[a].layer == 0 || p.sites[a].layer == p.band_layers - 1); };
   int join_zone = 0;
-  for (int k = 0; k < s.bond_model.size(); ++k) join_zone += s.bond_model.sigma_max[k] > 1e15;
+  for (int k = 0; k < s.bond_model.size(); ++k) {
+    const auto &a = p.sites[s.bond_model.i[k]], &b = p.sites[s.bond_model.j[k]];
+    join_zone += a.band != b.band || (a.band && b.band && (edge_layer(s.bond_model.i[k]) || edge_layer(s.bond_model.j[k])));
+  }
   const stem::BondCensus c = stem::bond_census(s);
   INFO(stem::describe_census(c));
   CHECK(join_zone > 0);
