@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <set>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 #include <boost/math/distributions/chi_squared.hpp>
@@ -590,7 +591,24 @@ Diagnosis diagnose(const DiagnosisInput& in) {
       d.single_threshold = q * q;
     }
   }
-  d.significant = d.base_misfit > d.threshold || (!d.ranked.empty() && d.ranked.front().evidence >= 6 && worst > 1);
+  // A transform of the curve (the measurement chain, the specimens' size, the rate) is a smooth
+  // function of its k parameters with no crack path of its own, so the fall of J it gives where
+  // nothing is missing is a chi-square of k degrees of freedom, and evidence >= 6 (a fall beyond
+  // 6 + k ln n: p = 0.002 for k = 1 on 32 features, 5e-4 for the per-test compliance's k = 4) is
+  // a gap by itself. A gap spread thinly over many features (a diameter 2.7 % off moves every
+  // force of every test by 3 to 8 %) hides in J_base's chi-square of n and has no feature far off.
+  for (const auto& r : d.ranked) {
+    bool smooth = !r.members.empty();
+    for (const auto& name : r.members) smooth = smooth && require_effect(name, "the gap diagnosis").kind == EffectKind::transform;
+    if (smooth && r.evidence >= 6) {
+      d.smooth_signal = r.name;
+      break;
+    }
+  }
+  if (d.base_misfit > d.threshold) d.significance_route = "chi-square";
+  else if (!d.smooth_signal.empty()) d.significance_route = "smooth effect";
+  else if (!d.ranked.empty() && d.ranked.front().evidence >= 6 && worst > 1) d.significance_route = "far-off feature";
+  d.significant = !d.significance_route.empty();
   // Pairs among the best few (at most one material effect: two would need joint simulations).
   const int np = std::min<int>(in.pair_candidates, static_cast<int>(d.ranked.size()));
   for (int a = 0; a < np; ++a)
@@ -617,6 +635,28 @@ Diagnosis diagnose(const DiagnosisInput& in) {
     if (d.answer_members.size() >= 2) d.separation = separating_measurement(d.ranked[0], d.ranked[1], in);
   }
   return d;
+}
+
+std::vector<TransformProfile> transform_profiles(const DiagnosisInput& in, int points) {
+  if (points < 2) throw std::invalid_argument("transform_profiles: at least 2 points");
+  Model m(in);
+  std::vector<TransformProfile> out;
+  for (const auto* e : in.effects) {
+    if (e->kind != EffectKind::transform || e->parameters.size() != 1) continue;
+    const Candidate c = m.candidate({e});
+    if (c.slots.empty()) continue;
+    TransformProfile tp;
+    tp.effect = e->name;
+    tp.fitted = static_cast<int>(c.slots.size());
+    tp.per_test = e->scope == EffectScope::per_test;
+    const Slot& s0 = c.slots.front();  // every slot of a one-parameter transform has its bounds
+    std::vector<double> grid;
+    for (int g = 0; g < points; ++g) grid.push_back(s0.lo + (s0.hi - s0.lo) * g / (points - 1));
+    grid.push_back(s0.none);
+    for (double v : grid) tp.points.push_back(m.predict(c, std::vector<double>(c.slots.size(), v)));
+    out.push_back(std::move(tp));
+  }
+  return out;
 }
 
 std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level) {

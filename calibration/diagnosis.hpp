@@ -106,6 +106,11 @@ struct Diagnosis {
   // 1 - 0.05 / (2 n), two-sided and Bonferroni-corrected for the n features.
   double max_z2 = 0, single_threshold = 0;
   bool significant = false;
+  // Why there is a gap: "chi-square" (J_base beyond it), "smooth effect" (a transform of the
+  // curve, a smooth function of its parameters, strongly better than none), "far-off feature"
+  // (a material effect strongly better than none where one feature is far off); "" without one.
+  std::string significance_route;
+  std::string smooth_signal;          // for "smooth effect": the transform's name
   std::vector<EffectFit> ranked;      // single effects, best evidence first
   std::vector<EffectFit> pairs;       // best first
   std::string answer;                 // effect name, "a+b" (not separable), "none" or "unexplained"
@@ -120,6 +125,20 @@ Diagnosis diagnose(const DiagnosisInput& in);
 // material effect's simulated level nearest the fit (the surrogate interpolates features, not
 // curves); `level` says which ("base", or the level's values).
 std::map<std::string, Curve> fitted_curves(const DiagnosisInput& in, const EffectFit& fit, std::string& level);
+
+// A one-parameter transform's predictions along a grid of its prior box (every slot of a
+// per-test transform at the same grid value: test t's features depend on its own slot only, so
+// the tests can be minimised apart), for the power of the smooth-effect route of the gap test
+// (calibration/gap_power.hpp).
+struct TransformProfile {
+  std::string effect;
+  int fitted = 1;                  // k: its fitted parameters (a per-test transform: one per observed test)
+  bool per_test = false;
+  std::vector<Prediction> points;  // the prediction at each grid value, "absent" among them
+};
+// Every one-parameter transform of in.effects, `points` grid values each (at least 2), plus the
+// "absent" value itself.
+std::vector<TransformProfile> transform_profiles(const DiagnosisInput& in, int points);
 
 // The misfit of a prediction on the observations.
 double misfit(const Prediction& p, const std::vector<Observation>& obs);

@@ -1,5 +1,6 @@
 #include "calibration/gap_power.hpp"
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <string>
@@ -32,30 +33,130 @@ Eigen::MatrixXd correlation_factor(const std::vector<Observation>& truth, const 
   return llt.matrixL();
 }
 
+// One test's part of misfit() (calibration/diagnosis.cpp) for many predictions against many
+// draws of the measured values: the weighting R = (1 - kCorrelationShrinkage) r + kCorrelationShrinkage I
+// of the misfit, factored once, the predictions carried to the model's mean once.
+class TestMisfit {
+ public:
+  TestMisfit(const std::vector<Observation>& obs, const std::vector<int>& idx) : idx_(idx) {
+    const int m = static_cast<int>(idx.size());
+    Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
+    bool correlated = false;
+    for (int a = 0; a < m; ++a) {
+      scale_.push_back(obs[idx[a]].scale);
+      for (int b = 0; b < m; ++b) {
+        const Observation &oa = obs[idx[a]], &ob = obs[idx[b]];
+        if (a == b || !oa.scale_from_sd || !ob.scale_from_sd) continue;
+        if (const auto r = oa.correlation.find(ob.feature); r != oa.correlation.end()) {
+          R(a, b) = (1 - kCorrelationShrinkage) * r->second;
+          correlated = true;
+        }
+      }
+    }
+    if (correlated) {
+      R = 0.5 * (R + R.transpose());
+      const Eigen::LLT<Eigen::MatrixXd> llt(R);
+      if (llt.info() == Eigen::Success) L_ = llt.matrixL();
+    }
+  }
+  // The prediction's values for this test's observations, carried to the model's mean (NaN
+  // where the prediction lacks the feature: residual_z's 3 sd).
+  Eigen::VectorXd carried(const Prediction& p, const std::vector<Observation>& obs) const {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(idx_.size()));
+    for (size_t a = 0; a < idx_.size(); ++a) {
+      const Observation& o = obs[idx_[a]];
+      double x = NAN;
+      if (auto t = p.find(o.test); t != p.end())
+        if (auto f = t->second.find(o.feature); f != t->second.end()) x = f->second;
+      v(static_cast<Eigen::Index>(a)) = std::isfinite(x) ? x * o.draw_factor + o.draw_offset : NAN;
+    }
+    return v;
+  }
+  double operator()(const Eigen::VectorXd& carried, const Eigen::VectorXd& measured) const {
+    Eigen::VectorXd z(carried.size());
+    for (Eigen::Index a = 0; a < z.size(); ++a)
+      z(a) = std::isfinite(carried(a)) ? (carried(a) - measured(a)) / scale_[a] : 3.0;
+    if (L_.size() == 0) return z.squaredNorm();
+    return L_.triangularView<Eigen::Lower>().solve(z).squaredNorm();
+  }
+
+ private:
+  std::vector<int> idx_;
+  std::vector<double> scale_;
+  Eigen::MatrixXd L_;  // empty: the features count as independent
+};
+
 }  // namespace
 
-double gap_test_power(const Prediction& base, const std::vector<Observation>& truth, double threshold, int draws,
-                      std::uint64_t seed) {
+double gap_test_power(const Prediction& base, const std::vector<Observation>& truth, double threshold,
+                      const std::vector<TransformProfile>& smooth, int draws, std::uint64_t seed) {
   if (draws < 1) return 0;
   std::map<std::string, std::vector<int>> by_test;
   for (size_t i = 0; i < truth.size(); ++i) by_test[truth[i].test].push_back(static_cast<int>(i));
-  std::map<std::string, Eigen::MatrixXd> L;
-  for (const auto& [test, idx] : by_test) L[test] = correlation_factor(truth, idx);
+  struct Block {
+    std::vector<int> idx;
+    Eigen::MatrixXd L;  // the draws' correlation factor
+    TestMisfit misfit;
+    Eigen::VectorXd base;
+    std::vector<std::vector<Eigen::VectorXd>> profile;  // [profile][point]
+  };
+  std::vector<Block> blocks;
+  for (const auto& [test, idx] : by_test) {
+    Block b{idx, correlation_factor(truth, idx), TestMisfit(truth, idx), {}, {}};
+    b.base = b.misfit.carried(base, truth);
+    for (const auto& tp : smooth) {
+      b.profile.emplace_back();
+      for (const auto& p : tp.points) b.profile.back().push_back(b.misfit.carried(p, truth));
+    }
+    blocks.push_back(std::move(b));
+  }
+  const double n = static_cast<double>(truth.size());
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<Observation> noisy = truth;
+  std::vector<Eigen::VectorXd> measured(blocks.size());
   int seen = 0;
   for (int r = 0; r < draws; ++r) {
-    for (const auto& [test, idx] : by_test) {
-      Eigen::VectorXd e(idx.size());
+    double J = 0;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const Block& bl = blocks[b];
+      Eigen::VectorXd e(static_cast<Eigen::Index>(bl.idx.size()));
       for (auto& v : e) v = g(rng);
-      const Eigen::VectorXd z = L.at(test) * e;  // one mean's errors, correlated as the specimens are
-      for (size_t a = 0; a < idx.size(); ++a)
-        noisy[idx[a]].measured = truth[idx[a]].measured + truth[idx[a]].measured_scale * z(static_cast<Eigen::Index>(a));
+      const Eigen::VectorXd z = bl.L * e;  // one mean's errors, correlated as the specimens are
+      measured[b].resize(e.size());
+      for (Eigen::Index a = 0; a < e.size(); ++a) {
+        const Observation& o = truth[bl.idx[a]];
+        measured[b](a) = o.measured + o.measured_scale * z(a);
+      }
+      J += bl.misfit(bl.base, measured[b]);
     }
-    seen += misfit(base, noisy) > threshold;
+    bool fires = J > threshold;
+    for (size_t p = 0; p < smooth.size() && !fires; ++p) {
+      const size_t points = smooth[p].points.size();
+      double best = 0;
+      if (smooth[p].per_test) {  // each test at its own best point
+        for (size_t b = 0; b < blocks.size(); ++b) {
+          double low = INFINITY;
+          for (size_t q = 0; q < points; ++q) low = std::min(low, blocks[b].misfit(blocks[b].profile[p][q], measured[b]));
+          best += low;
+        }
+      } else {
+        best = INFINITY;
+        for (size_t q = 0; q < points; ++q) {
+          double Jq = 0;
+          for (size_t b = 0; b < blocks.size(); ++b) Jq += blocks[b].misfit(blocks[b].profile[p][q], measured[b]);
+          best = std::min(best, Jq);
+        }
+      }
+      fires = J - best - smooth[p].fitted * std::log(n) >= 6;
+    }
+    seen += fires;
   }
   return static_cast<double>(seen) / draws;
+}
+
+double gap_test_power(const Prediction& base, const std::vector<Observation>& truth, double threshold, int draws,
+                      std::uint64_t seed) {
+  return gap_test_power(base, truth, threshold, {}, draws, seed);
 }
 
 }  // namespace calibration

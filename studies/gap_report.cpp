@@ -122,7 +122,8 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
       csv << "answer," << d.answer << ",,," << num(d.base_misfit) << ",,,,," << quoted("not separable with these data; " + d.separation)
           << "\n";
     } else {
-      const std::string why = d.answer == "none" ? "no significant gap: the base misfit is within chi-square 95 %"
+      const std::string why = d.answer == "none" ? "no significant gap: the base misfit is within chi-square 95 %, no transform of the curve is strongly "
+                                                   "better than none, and no feature is far off"
                                                  : "no effect of the library explains the gap";
       csv << "answer," << d.answer << ",,," << num(d.base_misfit) << ",,,,," << quoted(why) << "\n";
     }
@@ -160,8 +161,11 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
   md << "## 1. Where the gap lies\n\nThe base model's misfit is J = " << num(d.base_misfit) << " on " << d.n
      << " features (chi-square 95 %: " << num(d.threshold) << "): "
      << (!d.significant ? "no significant gap"
-         : d.base_misfit > d.threshold
+         : d.significance_route == "chi-square"
              ? "a significant gap"
+         : d.significance_route == "smooth effect"
+             ? "a significant gap: within chi-square 95 % over all the features, but " + d.smooth_signal +
+                   ", a transform of the curve (smooth in its parameters), is strongly better than none (evidence >= 6)"
              : "a significant gap: one feature far off (its z^2 " + num(d.max_z2) + " beyond " + num(d.single_threshold) +
                    ", Student's t squared at 95 %, Bonferroni-corrected for the features) and an effect strongly better than none")
      << "; the feature farthest off against its threshold: z^2 " << num(d.max_z2) << " against " << num(d.single_threshold)

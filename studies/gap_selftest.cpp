@@ -57,24 +57,27 @@ std::string values_text(const calibration::EffectInfo& e, const std::vector<doub
 // The case's signal and the gap test's power for it (calibration/gap_power.hpp). The true stems'
 // features without specimen scatter or noise (the mean over the draws) stand for the measured
 // values; the signal is the base's misfit against them, on the case's own scales (which also
-// hold the simulator's spread, so J is not a plain non-central chi-square). The answer also
-// counts an effect whose evidence alone is strong, so the power is a lower bound on its chance
-// of being seen.
+// hold the simulator's spread, so J is not a plain non-central chi-square). The power counts
+// the chi-square route and the smooth-effect route (each one-parameter transform on a grid of
+// kPowerGridPoints across its prior), not the far-off feature's, so it is a lower bound on the
+// answer's chance of seeing a gap.
+constexpr int kPowerGridPoints = 41;
 struct Signal {
   double J = NAN, power = NAN;
 };
-Signal case_signal(const std::vector<std::map<std::string, calibration::Curve>>& draws,
-                   const std::vector<calibration::Observation>& observations, const calibration::Prediction& base,
-                   const calibration::CurveFeatureSettings& settings, double threshold, std::uint64_t seed) {
+Signal case_signal(const std::vector<std::map<std::string, calibration::Curve>>& draws, const calibration::DiagnosisInput& in,
+                   const calibration::Prediction& base, const calibration::CurveFeatureSettings& settings,
+                   double threshold, std::uint64_t seed) {
   const calibration::FeatureMean mean = calibration::simulator_mean(draws, settings);
   std::vector<calibration::Observation> truth;
-  for (calibration::Observation o : observations) {
+  for (calibration::Observation o : in.observations) {
     const auto t = mean.find(o.test);
     if (t == mean.end() || !t->second.count(o.feature)) continue;
     o.measured = t->second.at(o.feature);
     truth.push_back(o);
   }
-  return {calibration::misfit(base, truth), calibration::gap_test_power(base, truth, threshold, 2000, seed)};
+  return {calibration::misfit(base, truth),
+          calibration::gap_test_power(base, truth, threshold, calibration::transform_profiles(in, kPowerGridPoints), 2000, seed)};
 }
 
 }  // namespace
@@ -164,7 +167,7 @@ int gap_selftest(const GapSelftestArgs& a) {
                                               "gap selftest " + a.batch.file, "case " + std::to_string(k + 1) + " ");
     if (!checked) return 0;  // a job list of the checks was written
     const calibration::Diagnosis& d = *checked;
-    const Signal sg = case_signal(draws, ci.observations, d.base_prediction, c.features, d.threshold, a.seed * 7919ull + k);
+    const Signal sg = case_signal(draws, ci, d.base_prediction, c.features, d.threshold, a.seed * 7919ull + k);
     const double signal = sg.J, power = sg.power;
     if (cs.truth && power < 0.5)
       faint += (faint.empty() ? "" : ", ") + std::to_string(k + 1) + " (" + truth + ": signal " + sim::fmt("%.3g", signal) +
@@ -233,7 +236,8 @@ int gap_selftest(const GapSelftestArgs& a) {
      << " parameters (a profile interval of Delta J = 1: about 68 % expected where the misfit is a chi-square)\n";
   md << "- effects these data show less often than not (the signal: the base's misfit against the true stems without "
         "specimen scatter or noise; the power: the share of 2,000 draws of the measured means about the truth, each by "
-        "its standard error and correlated as the specimens' features are, whose J_base exceeds the gap's threshold; for "
+        "its standard error and correlated as the specimens' features are, in which the gap test fires: J_base beyond "
+        "the gap's threshold, or a transform of the curve with evidence >= 6 on a grid of its prior; for "
         "the no-effect case, its false-alarm rate): "
      << (faint.empty() ? std::string("none") : faint) << "\n\n";
   md << "Confusion (rows: truth; columns: answer):\n\n| truth | answers |\n|---|---|\n";

@@ -263,3 +263,16 @@ TEST_CASE("synthetic specimens are drawn in turn from the true stems given", "[d
   for (size_t i = 0; i < rows.size(); ++i) CHECK(rows[i].peak == Approx(i % 2 ? 120.0 : 100.0).epsilon(1e-12));
   CHECK_THROWS_AS(synthetic_measured({}, {}, SyntheticSpec{}, 1), sim::UserError);
 }
+
+TEST_CASE("a thin gap: a diameter 1.5 % off, within chi-square over all the features, is a gap by the transform's evidence", "[diagnosis]") {
+  const auto& di = require_effect("diameter", "test");
+  std::map<std::string, Curve> truth = base_tests();
+  for (auto& [t, c] : truth) c = apply_transform(di, {1.015}, c, ctx);
+  const Diagnosis d = diagnose(input_for(truth, {"fixture_compliance", "sensor_lowpass", "diameter", "rate"}, 5));
+  REQUIRE(d.base_misfit < d.threshold);      // the sum over 32 features does not see it (41.5 against 46.2)
+  REQUIRE(d.max_z2 < d.single_threshold);    // nor does any one feature: before the smooth route, "none"
+  CHECK(d.significance_route == "smooth effect");
+  CHECK(d.smooth_signal == "diameter");
+  REQUIRE(d.answer == "diameter");
+  CHECK(d.ranked.front().parameters.front().value == Approx(1.015).epsilon(0.005));
+}

@@ -125,3 +125,47 @@ TEST_CASE("the gap test's power: its false-alarm rate at no signal, a normal tai
   // P(|3 + e| > 1.96) = Phi(-1.04) + Phi(-4.96) = 0.1492 + 0.0000
   CHECK(gap_test_power({{"axial_tension", {{"peak", 103.0}}}}, {o}, threshold, 20000, 2) == Approx(0.8508).margin(0.008));
 }
+
+TEST_CASE("the gap test's power counts the smooth-effect route: a noncentral chi-square of one degree", "[diagnosis]") {
+  // 32 independent features known to 1 each; a one-parameter transform moves them all by a, on a
+  // fine grid. The truth is a = delta = sqrt(22 / 32) off the base (a signal J of 22, inside
+  // chi-square 95 % of 32, 46.19, more often than not). The best grid point lowers J by
+  // (sum z)^2 / 32 = (N(delta sqrt 32, 1))^2, and the route fires where that reaches
+  // 6 + ln 32 = 9.466: P(|N(4.690, 1)| >= 3.077) = Phi(1.613) = 0.9466. With nothing to see
+  // (delta = 0), P(chi-square_1 >= 9.466) = 0.00209.
+  const int n = 32;
+  const double delta = std::sqrt(22.0 / n);
+  auto observations = [&](double shift) {
+    std::vector<Observation> obs;
+    for (int i = 0; i < n; ++i) {
+      Observation o;
+      o.test = i < 16 ? "axial_tension" : "shear_fracture";
+      o.feature = "f" + std::to_string(i);
+      o.measured = 100 + shift;
+      o.scale = o.measured_scale = 1;
+      obs.push_back(o);
+    }
+    return obs;
+  };
+  auto prediction = [&](double a) {
+    Prediction p;
+    for (int i = 0; i < n; ++i) p[i < 16 ? "axial_tension" : "shear_fracture"]["f" + std::to_string(i)] = 100 + a;
+    return p;
+  };
+  TransformProfile tp;
+  tp.effect = "shift";
+  for (int g = 0; g <= 800; ++g) tp.points.push_back(prediction(-2 + 4.0 * g / 800));
+  const double never = 1e300;  // the chi-square route off
+  CHECK(gap_test_power(prediction(0), observations(delta), never, {tp}, 20000, 3) == Approx(0.9466).margin(0.006));
+  CHECK(gap_test_power(prediction(0), observations(0), never, {tp}, 40000, 4) == Approx(0.00209).margin(0.0008));
+  // the chi-square route alone sees the same signal less often: a noncentral chi-square of 32
+  // degrees and lambda 22 beyond 46.19, 0.723 (by sampling, 200,000 draws)
+  const double chi2_95 = 46.194;
+  CHECK(gap_test_power(prediction(0), observations(delta), chi2_95, 20000, 3) == Approx(0.723).margin(0.012));
+  // a per-test transform: each test at its own best point, k = 2
+  tp.per_test = true;
+  tp.fitted = 2;
+  // each test's fall (N(delta 4, 1))^2, their sum against 6 + 2 ln 32 = 12.93: a noncentral
+  // chi-square of 2 degrees and lambda 22; P = 0.888 (by sampling, 2e6 draws)
+  CHECK(gap_test_power(prediction(0), observations(delta), never, {tp}, 20000, 5) == Approx(0.888).margin(0.008));
+}
