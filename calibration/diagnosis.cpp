@@ -87,41 +87,59 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
   return obs;
 }
 
+TestMisfit::TestMisfit(const std::vector<Observation>& obs, const std::vector<int>& idx) : idx_(idx) {
+  const int m = static_cast<int>(idx.size());
+  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
+  for (int a = 0; a < m; ++a) {
+    scale_.push_back(obs[idx[a]].scale);
+    const auto& ca = obs[idx[a]].correlation;
+    for (int b = 0; b < m; ++b) {
+      // only between two features scaled by the specimens (the default-cv ones have no sample)
+      if (a == b || !obs[idx[a]].scale_from_sd || !obs[idx[b]].scale_from_sd) continue;
+      if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
+        R(a, b) = (1 - kCorrelationShrinkage) * r->second;
+        correlated_ = true;
+      }
+    }
+  }
+  if (!correlated_) return;
+  R = 0.5 * (R + R.transpose());  // r(a, b) and r(b, a) come from the same pairs; exact symmetry
+  // Pairwise correlations over different subsets of specimens (columns for some, curves for
+  // others) need not make a positive definite R: then the features count as independent.
+  llt_.compute(R);
+  correlated_ = llt_.info() == Eigen::Success;
+}
+
+Eigen::VectorXd TestMisfit::carried(const Prediction& p, const std::vector<Observation>& obs) const {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(idx_.size()));
+  for (size_t a = 0; a < idx_.size(); ++a) {
+    const Observation& o = obs[idx_[a]];
+    double x = NAN;
+    if (auto t = p.find(o.test); t != p.end())
+      if (auto f = t->second.find(o.feature); f != t->second.end()) x = f->second;
+    v(static_cast<Eigen::Index>(a)) = std::isfinite(x) ? x * o.draw_factor + o.draw_offset : NAN;
+  }
+  return v;
+}
+
+double TestMisfit::operator()(const Eigen::VectorXd& carried, const Eigen::VectorXd& measured) const {
+  // residual_z's arithmetic, element by element
+  Eigen::VectorXd z(carried.size());
+  for (Eigen::Index a = 0; a < z.size(); ++a)
+    z(a) = std::isfinite(carried(a)) ? (carried(a) - measured(a)) / scale_[a] : 3.0;
+  return correlated_ ? z.dot(llt_.solve(z)) : z.squaredNorm();
+}
+
 double misfit(const Prediction& p, const std::vector<Observation>& obs) {
   // The standardised residuals, grouped by test (features of one test share the specimens).
   std::map<std::string, std::vector<int>> by_test;
-  std::vector<double> z(obs.size());
-  for (size_t i = 0; i < obs.size(); ++i) {
-    z[i] = residual_z(p, obs[i]);
-    by_test[obs[i].test].push_back(static_cast<int>(i));
-  }
+  for (size_t i = 0; i < obs.size(); ++i) by_test[obs[i].test].push_back(static_cast<int>(i));
   double J = 0;
   for (const auto& [test, idx] : by_test) {
-    const int m = static_cast<int>(idx.size());
-    Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
-    Eigen::VectorXd zt(m);
-    bool correlated = false;
-    for (int a = 0; a < m; ++a) {
-      zt(a) = z[idx[a]];
-      const auto& ca = obs[idx[a]].correlation;
-      for (int b = 0; b < m; ++b) {
-        // only between two features scaled by the specimens (the default-cv ones have no sample)
-        if (a == b || !obs[idx[a]].scale_from_sd || !obs[idx[b]].scale_from_sd) continue;
-        if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
-          R(a, b) = (1 - kCorrelationShrinkage) * r->second;
-          correlated = true;
-        }
-      }
-    }
-    if (!correlated) {
-      J += zt.squaredNorm();
-      continue;
-    }
-    R = 0.5 * (R + R.transpose());  // r(a, b) and r(b, a) come from the same pairs; exact symmetry
-    // Pairwise correlations over different subsets of specimens (columns for some, curves for
-    // others) need not make a positive definite R: then the features count as independent.
-    const Eigen::LLT<Eigen::MatrixXd> llt(R);
-    J += llt.info() == Eigen::Success ? zt.dot(llt.solve(zt)) : zt.squaredNorm();
+    const TestMisfit block(obs, idx);
+    Eigen::VectorXd measured(static_cast<Eigen::Index>(idx.size()));
+    for (size_t a = 0; a < idx.size(); ++a) measured(static_cast<Eigen::Index>(a)) = obs[idx[a]].measured;
+    J += block(block.carried(p, obs), measured);
   }
   return J;
 }

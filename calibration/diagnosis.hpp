@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
 #include "calibration/curve_features.hpp"
 #include "calibration/effects.hpp"
 #include "calibration/gap_map.hpp"
@@ -142,5 +145,24 @@ std::vector<TransformProfile> transform_profiles(const DiagnosisInput& in, int p
 
 // The misfit of a prediction on the observations.
 double misfit(const Prediction& p, const std::vector<Observation>& obs);
+
+// One test's share of misfit(), its weighting factored once, for many predictions against many
+// draws of the measured values (the gap test's power, calibration/gap_power.cpp); misfit() sums
+// these over the tests, so the two agree to the bit. `idx`: the test's observations in `obs`.
+class TestMisfit {
+ public:
+  TestMisfit(const std::vector<Observation>& obs, const std::vector<int>& idx);
+  // The prediction's values for these observations, carried to the model's mean (NaN where the
+  // prediction lacks the feature).
+  Eigen::VectorXd carried(const Prediction& p, const std::vector<Observation>& obs) const;
+  // z' R^-1 z for z = (carried - measured) / scale (a missing feature 3 sd off).
+  double operator()(const Eigen::VectorXd& carried, const Eigen::VectorXd& measured) const;
+
+ private:
+  std::vector<int> idx_;
+  std::vector<double> scale_;
+  bool correlated_ = false;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
 
 }  // namespace calibration

@@ -33,59 +33,6 @@ Eigen::MatrixXd correlation_factor(const std::vector<Observation>& truth, const 
   return llt.matrixL();
 }
 
-// One test's part of misfit() (calibration/diagnosis.cpp) for many predictions against many
-// draws of the measured values: the weighting R = (1 - kCorrelationShrinkage) r + kCorrelationShrinkage I
-// of the misfit, factored once, the predictions carried to the model's mean once.
-class TestMisfit {
- public:
-  TestMisfit(const std::vector<Observation>& obs, const std::vector<int>& idx) : idx_(idx) {
-    const int m = static_cast<int>(idx.size());
-    Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
-    bool correlated = false;
-    for (int a = 0; a < m; ++a) {
-      scale_.push_back(obs[idx[a]].scale);
-      for (int b = 0; b < m; ++b) {
-        const Observation &oa = obs[idx[a]], &ob = obs[idx[b]];
-        if (a == b || !oa.scale_from_sd || !ob.scale_from_sd) continue;
-        if (const auto r = oa.correlation.find(ob.feature); r != oa.correlation.end()) {
-          R(a, b) = (1 - kCorrelationShrinkage) * r->second;
-          correlated = true;
-        }
-      }
-    }
-    if (correlated) {
-      R = 0.5 * (R + R.transpose());
-      const Eigen::LLT<Eigen::MatrixXd> llt(R);
-      if (llt.info() == Eigen::Success) L_ = llt.matrixL();
-    }
-  }
-  // The prediction's values for this test's observations, carried to the model's mean (NaN
-  // where the prediction lacks the feature: residual_z's 3 sd).
-  Eigen::VectorXd carried(const Prediction& p, const std::vector<Observation>& obs) const {
-    Eigen::VectorXd v(static_cast<Eigen::Index>(idx_.size()));
-    for (size_t a = 0; a < idx_.size(); ++a) {
-      const Observation& o = obs[idx_[a]];
-      double x = NAN;
-      if (auto t = p.find(o.test); t != p.end())
-        if (auto f = t->second.find(o.feature); f != t->second.end()) x = f->second;
-      v(static_cast<Eigen::Index>(a)) = std::isfinite(x) ? x * o.draw_factor + o.draw_offset : NAN;
-    }
-    return v;
-  }
-  double operator()(const Eigen::VectorXd& carried, const Eigen::VectorXd& measured) const {
-    Eigen::VectorXd z(carried.size());
-    for (Eigen::Index a = 0; a < z.size(); ++a)
-      z(a) = std::isfinite(carried(a)) ? (carried(a) - measured(a)) / scale_[a] : 3.0;
-    if (L_.size() == 0) return z.squaredNorm();
-    return L_.triangularView<Eigen::Lower>().solve(z).squaredNorm();
-  }
-
- private:
-  std::vector<int> idx_;
-  std::vector<double> scale_;
-  Eigen::MatrixXd L_;  // empty: the features count as independent
-};
-
 }  // namespace
 
 double gap_test_power(const Prediction& base, const std::vector<Observation>& truth, double threshold,
