@@ -1,5 +1,6 @@
 #include "stem/lattice_transfer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -224,6 +225,18 @@ std::string describe_band(const Packing& p, const BandBonds& b) {
     << (b.toughness_factor != 1 ? "; its bonds soften to " + sim::fmt("%.4g", b.toughness_factor) +
                                       " x the given softening ratio (the coarse stem's fracture energy: the crack band rule)"
                                 : std::string("; its bonds break as the given ones do (stem.band_fracture_energy = \"brittle\")"));
+  // The outer surfaces, band and coarse: the polar rings reach the stem's radius all round, the
+  // O-grid's outer cells do not, so a plate or a loading nose across both meets the band first
+  // (docs/machine.md, "What that check confounds").
+  double band_y = 0, band_z = 0, coarse_y = 0, coarse_z = 0;
+  for (const auto& st : p.sites) {
+    double& y = st.band ? band_y : coarse_y;
+    double& z = st.band ? band_z : coarse_z;
+    y = std::max(y, std::abs(st.x.y()) + st.radius);
+    z = std::max(z, std::abs(st.x.z()) + st.radius);
+  }
+  o << "; its surface reaches " << band_y * 1e3 << " mm from the axis along y and " << band_z * 1e3
+    << " mm along z, the coarse stem's " << coarse_y * 1e3 << " and " << coarse_z * 1e3 << " mm";
   return o.str();
 }
 
