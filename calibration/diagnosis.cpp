@@ -27,18 +27,39 @@ namespace {
 // the count of drops do not.
 bool is_size(const std::string& feature) { return feature != "toe" && feature != "drops"; }
 
-// An observation's standardised residual for a prediction: the prediction carried to the model's
-// mean (draw_factor, draw_offset) less the measured value, over the scale. A feature the
-// prediction lacks (no linear phase found, say) counts as 3 sd off: a model that loses a
-// measured feature is penalised, not excused.
+// An observation's standardised residual for a prediction (diagnosis.hpp, standardised_residual).
 double residual_z(const Prediction& p, const Observation& o) {
-  double v = NAN;
-  if (auto t = p.find(o.test); t != p.end())
-    if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
-  return std::isfinite(v) ? (v * o.draw_factor + o.draw_offset - o.measured) / o.scale : 3.0;
+  return standardised_residual(carried_prediction(p, o), o.measured, o.scale);
 }
 
 }  // namespace
+
+double carried_prediction(const Prediction& p, const Observation& o) {
+  double v = NAN;
+  if (auto t = p.find(o.test); t != p.end())
+    if (auto f = t->second.find(o.feature); f != t->second.end()) v = f->second;
+  return std::isfinite(v) ? v * o.draw_factor + o.draw_offset : NAN;
+}
+
+Eigen::MatrixXd specimen_correlation(const std::vector<Observation>& obs, const std::vector<int>& idx, double keep,
+                                     bool* correlated) {
+  const int m = static_cast<int>(idx.size());
+  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
+  bool any = false;
+  for (int a = 0; a < m; ++a) {
+    const auto& ca = obs[idx[a]].correlation;
+    for (int b = 0; b < m; ++b) {
+      // only between two features scaled by the specimens (the default-cv ones have no sample)
+      if (a == b || !obs[idx[a]].scale_from_sd || !obs[idx[b]].scale_from_sd) continue;
+      if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
+        R(a, b) = keep * r->second;
+        any = true;
+      }
+    }
+  }
+  if (correlated) *correlated = any;
+  return 0.5 * (R + R.transpose());  // r(a, b) and r(b, a) come from the same pairs; exact symmetry
+}
 
 std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& rows, double default_cv) {
   std::vector<Observation> obs;
@@ -88,22 +109,9 @@ std::vector<Observation> observations_from_gap_map(const std::vector<GapRow>& ro
 }
 
 TestMisfit::TestMisfit(const std::vector<Observation>& obs, const std::vector<int>& idx) : idx_(idx) {
-  const int m = static_cast<int>(idx.size());
-  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
-  for (int a = 0; a < m; ++a) {
-    scale_.push_back(obs[idx[a]].scale);
-    const auto& ca = obs[idx[a]].correlation;
-    for (int b = 0; b < m; ++b) {
-      // only between two features scaled by the specimens (the default-cv ones have no sample)
-      if (a == b || !obs[idx[a]].scale_from_sd || !obs[idx[b]].scale_from_sd) continue;
-      if (const auto r = ca.find(obs[idx[b]].feature); r != ca.end()) {
-        R(a, b) = (1 - kCorrelationShrinkage) * r->second;
-        correlated_ = true;
-      }
-    }
-  }
+  for (int i : idx) scale_.push_back(obs[i].scale);
+  const Eigen::MatrixXd R = specimen_correlation(obs, idx, 1 - kCorrelationShrinkage, &correlated_);
   if (!correlated_) return;
-  R = 0.5 * (R + R.transpose());  // r(a, b) and r(b, a) come from the same pairs; exact symmetry
   // Pairwise correlations over different subsets of specimens (columns for some, curves for
   // others) need not make a positive definite R: then the features count as independent.
   llt_.compute(R);
@@ -112,21 +120,13 @@ TestMisfit::TestMisfit(const std::vector<Observation>& obs, const std::vector<in
 
 Eigen::VectorXd TestMisfit::carried(const Prediction& p, const std::vector<Observation>& obs) const {
   Eigen::VectorXd v(static_cast<Eigen::Index>(idx_.size()));
-  for (size_t a = 0; a < idx_.size(); ++a) {
-    const Observation& o = obs[idx_[a]];
-    double x = NAN;
-    if (auto t = p.find(o.test); t != p.end())
-      if (auto f = t->second.find(o.feature); f != t->second.end()) x = f->second;
-    v(static_cast<Eigen::Index>(a)) = std::isfinite(x) ? x * o.draw_factor + o.draw_offset : NAN;
-  }
+  for (size_t a = 0; a < idx_.size(); ++a) v(static_cast<Eigen::Index>(a)) = carried_prediction(p, obs[idx_[a]]);
   return v;
 }
 
 double TestMisfit::operator()(const Eigen::VectorXd& carried, const Eigen::VectorXd& measured) const {
-  // residual_z's arithmetic, element by element
   Eigen::VectorXd z(carried.size());
-  for (Eigen::Index a = 0; a < z.size(); ++a)
-    z(a) = std::isfinite(carried(a)) ? (carried(a) - measured(a)) / scale_[a] : 3.0;
+  for (Eigen::Index a = 0; a < z.size(); ++a) z(a) = standardised_residual(carried(a), measured(a), scale_[a]);
   return correlated_ ? z.dot(llt_.solve(z)) : z.squaredNorm();
 }
 
@@ -623,10 +623,9 @@ Diagnosis diagnose(const DiagnosisInput& in) {
       break;
     }
   }
-  if (d.base_misfit > d.threshold) d.significance_route = "chi-square";
-  else if (!d.smooth_signal.empty()) d.significance_route = "smooth effect";
-  else if (!d.ranked.empty() && d.ranked.front().evidence >= 6 && worst > 1) d.significance_route = "far-off feature";
-  d.significant = !d.significance_route.empty();
+  if (d.base_misfit > d.threshold) d.route = GapRoute::chi_square;
+  else if (!d.smooth_signal.empty()) d.route = GapRoute::smooth_effect;
+  else if (!d.ranked.empty() && d.ranked.front().evidence >= 6 && worst > 1) d.route = GapRoute::far_off_feature;
   // Pairs among the best few (at most one material effect: two would need joint simulations).
   const int np = std::min<int>(in.pair_candidates, static_cast<int>(d.ranked.size()));
   for (int a = 0; a < np; ++a)
@@ -641,7 +640,7 @@ Diagnosis diagnose(const DiagnosisInput& in) {
     }
   std::stable_sort(d.pairs.begin(), d.pairs.end(), [](const EffectFit& a, const EffectFit& b) { return a.evidence > b.evidence; });
   // The answer.
-  if (!d.significant) {
+  if (!d.significant()) {
     d.answer = "none";
   } else if (d.ranked.empty() || !d.ranked.front().explains) {
     d.answer = "unexplained";

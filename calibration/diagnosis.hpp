@@ -10,6 +10,7 @@
 // the prior box (NLopt BOBYQA from several starts). The evidence charges for parameters as the
 // Bayesian information criterion does: evidence = (J_base - J_fit) - k ln n. The held-out misfit
 // is cross-validated: each feature (or fold of features) predicted by the fit to the others.
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -101,6 +102,11 @@ struct EffectFit {
   std::vector<double> coordinates;   // the fit in the parameters' coordinates (a warm start for pairs)
 };
 
+// Why the gap test calls a gap: J_base beyond chi-square 95 % of n; a transform of the curve (a
+// smooth function of its parameters) strongly better than none; or a material effect strongly
+// better than none where one feature is far off. `none`: no gap.
+enum class GapRoute { none, chi_square, smooth_effect, far_off_feature };
+
 struct Diagnosis {
   int n = 0;                          // observations
   double base_misfit = 0, threshold = 0;  // J_base, chi-square 95 % of n
@@ -108,12 +114,9 @@ struct Diagnosis {
   // Student's t of its specimens' n - 1 degrees of freedom (a normal's without specimens) at
   // 1 - 0.05 / (2 n), two-sided and Bonferroni-corrected for the n features.
   double max_z2 = 0, single_threshold = 0;
-  bool significant = false;
-  // Why there is a gap: "chi-square" (J_base beyond it), "smooth effect" (a transform of the
-  // curve, a smooth function of its parameters, strongly better than none), "far-off feature"
-  // (a material effect strongly better than none where one feature is far off); "" without one.
-  std::string significance_route;
-  std::string smooth_signal;          // for "smooth effect": the transform's name
+  GapRoute route = GapRoute::none;     // why there is a gap, if there is one
+  bool significant() const { return route != GapRoute::none; }
+  std::string smooth_signal;          // for GapRoute::smooth_effect: the transform's name
   std::vector<EffectFit> ranked;      // single effects, best evidence first
   std::vector<EffectFit> pairs;       // best first
   std::string answer;                 // effect name, "a+b" (not separable), "none" or "unexplained"
@@ -145,6 +148,20 @@ std::vector<TransformProfile> transform_profiles(const DiagnosisInput& in, int p
 
 // The misfit of a prediction on the observations.
 double misfit(const Prediction& p, const std::vector<Observation>& obs);
+
+// A prediction of o's feature carried to the model's mean (v x draw_factor + draw_offset); NaN
+// where the prediction lacks it.
+double carried_prediction(const Prediction& p, const Observation& o);
+// (carried - measured) / scale; a feature the prediction lacks (no linear phase found, say) counts
+// as 3 sd off: a model that loses a measured feature is penalised, not excused.
+inline double standardised_residual(double carried, double measured, double scale) {
+  return std::isfinite(carried) ? (carried - measured) / scale : 3.0;
+}
+// A test's features' correlation from its specimens (the observations' `correlation`, the gap
+// map's r; identity where a feature's scale is not the specimens'), each r x `keep` (1 - the
+// shrinkage for the misfit's weighting, 1 for the specimens' own), symmetrised; `correlated`: any r.
+Eigen::MatrixXd specimen_correlation(const std::vector<Observation>& obs, const std::vector<int>& idx, double keep,
+                                     bool* correlated = nullptr);
 
 // One test's share of misfit(), its weighting factored once, for many predictions against many
 // draws of the measured values (the gap test's power, calibration/gap_power.cpp); misfit() sums

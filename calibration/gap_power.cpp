@@ -16,17 +16,10 @@ namespace {
 // 0 where a feature's scale is not the specimens'), shrunk towards none as the misfit does only
 // where the sample's own matrix is not positive definite (ten specimens, eight features).
 Eigen::MatrixXd correlation_factor(const std::vector<Observation>& truth, const std::vector<int>& idx) {
-  const int m = static_cast<int>(idx.size());
-  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m);
-  for (int a = 0; a < m; ++a)
-    for (int b = 0; b < m; ++b) {
-      const Observation &oa = truth[idx[a]], &ob = truth[idx[b]];
-      if (a == b || !oa.scale_from_sd || !ob.scale_from_sd) continue;
-      if (const auto r = oa.correlation.find(ob.feature); r != oa.correlation.end()) R(a, b) = r->second;
-    }
-  R = 0.5 * (R + R.transpose());
+  const Eigen::MatrixXd R = specimen_correlation(truth, idx, 1.0);
   Eigen::LLT<Eigen::MatrixXd> llt(R);
   if (llt.info() != Eigen::Success) {
+    const int m = static_cast<int>(idx.size());
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
     llt.compute((1 - kCorrelationShrinkage) * R + kCorrelationShrinkage * I);
   }

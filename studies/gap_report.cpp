@@ -160,10 +160,10 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
         "Held out: each feature predicted by the fit to the others.\n\n";
   md << "## 1. Where the gap lies\n\nThe base model's misfit is J = " << num(d.base_misfit) << " on " << d.n
      << " features (chi-square 95 %: " << num(d.threshold) << "): "
-     << (!d.significant ? "no significant gap"
-         : d.significance_route == "chi-square"
+     << (!d.significant() ? "no significant gap"
+         : d.route == calibration::GapRoute::chi_square
              ? "a significant gap"
-         : d.significance_route == "smooth effect"
+         : d.route == calibration::GapRoute::smooth_effect
              ? "a significant gap: within chi-square 95 % over all the features, but " + d.smooth_signal +
                    ", a transform of the curve (smooth in its parameters), is strongly better than none (evidence >= 6)"
              : "a significant gap: one feature far off (its z^2 " + num(d.max_z2) + " beyond " + num(d.single_threshold) +

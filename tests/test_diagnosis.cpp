@@ -143,7 +143,7 @@ TEST_CASE("the diagnosis finds a withheld fixture compliance and its magnitude",
   const DiagnosisInput in =
       input_for(truth, {"fixture_compliance", "seating_toe", "sensor_lowpass", "diameter", "rate"}, 7);
   const Diagnosis d = diagnose(in);
-  REQUIRE(d.significant);
+  REQUIRE(d.significant());
   REQUIRE(d.answer == "fixture_compliance");
   const EffectFit& best = d.ranked.front();
   // Within the issue's 25 %: bending's compliance is confounded with the specimens' 3 %
@@ -271,7 +271,7 @@ TEST_CASE("a thin gap: a diameter 1.5 % off, within chi-square over all the feat
   const Diagnosis d = diagnose(input_for(truth, {"fixture_compliance", "sensor_lowpass", "diameter", "rate"}, 5));
   REQUIRE(d.base_misfit < d.threshold);      // the sum over 32 features does not see it (41.5 against 46.2)
   REQUIRE(d.max_z2 < d.single_threshold);    // nor does any one feature: before the smooth route, "none"
-  CHECK(d.significance_route == "smooth effect");
+  CHECK(d.route == GapRoute::smooth_effect);
   CHECK(d.smooth_signal == "diameter");
   REQUIRE(d.answer == "diameter");
   CHECK(d.ranked.front().parameters.front().value == Approx(1.015).epsilon(0.005));
