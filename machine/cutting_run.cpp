@@ -148,6 +148,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   b.feed_ramp = 0;
   for (auto& v : s.state.v) v = b.feed_speed * b.feed_direction;
   s.prepare();
+  if (hooks.on_note && s.selective_scaling_report().listed > 0) hooks.on_note(s.selective_scaling_report().describe());
   const std::vector<sim::Vec3> x0 = s.state.x;  // the reference configuration, for the faces
   Bench bench(b);
   bench.set_cutter_speed(S.cutter_speed * 2 * sim::kPi / 60);
@@ -160,6 +161,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.rotor_inertia = b.motor.rotor_inertia;
   res.substeps = coupling.substeps();
   res.dem_dt = s.dt;
+  res.selective_scaling = s.selective_scaling_report();
   res.particles = s.model.size();
   res.clamped = static_cast<int>(clamp.particles.size());
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());

@@ -159,6 +159,7 @@ static void read_stem_geometry(ScenarioReader& r, stem::CylinderSpec& g) {
   g.band.rings = r.integer("stem.band_rings", g.band.rings, 2, 60);
   g.band.centre = r.quantity("stem.band_centre", Dim::length, 0.0);
   g.band.match_fracture_energy = r.choice("stem.band_fracture_energy", "matched", {"matched", "brittle"}) == "matched";
+  g.band.join_mass_scaled = r.choice("stem.band_join_mass", "scaled", {"scaled", "true"}) == "scaled";
   if (g.band.present() && !(std::abs(g.band.centre) + 0.5 * g.band.width < 0.5 * g.length))
     r.fail("stem.band_width", "", "the refined band must lie inside the stem (x -+" +
                                       sim::fmt("%.4g mm", 0.5 * g.length * 1e3) + ")");

@@ -41,20 +41,10 @@ int Simulation::add_clamp(Clamp c) {
   return static_cast<int>(clamps.size()) - 1;
 }
 
-TimeStepReport Simulation::stable_time_step() const {
-  TimeStepReport r;
-  r.rayleigh = r.bond_translation = r.bond_rotation = 1e300;
-  const int n = model.size();
-  // Rayleigh step for Hertz contact: pi R sqrt(rho / G) / (0.1631 nu + 0.8766)
-  for (int p = 0; p < n; ++p) {
-    const Material& m = materials[model.material[p]];
-    const double rho = model.mass[p] / (4.0 / 3.0 * kPi * std::pow(model.radius[p], 3));
-    const double tr = kPi * model.radius[p] * std::sqrt(rho / m.shear_modulus()) /
-                      (0.1631 * m.poisson + 0.8766);
-    r.rayleigh = std::min(r.rayleigh, tr);
-  }
+ParticleStepLimits Simulation::particle_step_limits() const {
   // Bond limits: sqrt(m / sum k) translational (k_n A, k_s A) and sqrt(I_p / sum k_rot)
   // rotational (k_n I, k_s J, and the shear spring's lever arm k_s A (L/2)^2).
+  const int n = model.size();
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   for (int b = 0; b < bond_model.size(); ++b) {
     const int i = bond_model.i[b], j = bond_model.j[b];
@@ -69,9 +59,32 @@ TimeStepReport Simulation::stable_time_step() const {
   }
   for (const auto& c : clamps)  // a compliant clamp's springs stiffen its particles
     for (int p : c.particles) kt[p] += c.stiffness;
+  ParticleStepLimits l;
+  l.translation.assign(n, 1e300);
+  l.rotation.assign(n, 1e300);
   for (int p = 0; p < n; ++p) {
-    if (kt[p] > 0) r.bond_translation = std::min(r.bond_translation, std::sqrt(model.mass[p] / kt[p]));
-    if (kr[p] > 0) r.bond_rotation = std::min(r.bond_rotation, std::sqrt(model.inertia[p] / kr[p]));
+    if (kt[p] > 0) l.translation[p] = std::sqrt(model.mass[p] / kt[p]);
+    if (kr[p] > 0) l.rotation[p] = std::sqrt(model.inertia[p] / kr[p]);
+  }
+  return l;
+}
+
+TimeStepReport Simulation::stable_time_step() const {
+  TimeStepReport r;
+  r.rayleigh = r.bond_translation = r.bond_rotation = 1e300;
+  const int n = model.size();
+  // Rayleigh step for Hertz contact: pi R sqrt(rho / G) / (0.1631 nu + 0.8766)
+  for (int p = 0; p < n; ++p) {
+    const Material& m = materials[model.material[p]];
+    const double rho = model.mass[p] / (4.0 / 3.0 * kPi * std::pow(model.radius[p], 3));
+    const double tr = kPi * model.radius[p] * std::sqrt(rho / m.shear_modulus()) /
+                      (0.1631 * m.poisson + 0.8766);
+    r.rayleigh = std::min(r.rayleigh, tr);
+  }
+  const ParticleStepLimits l = particle_step_limits();
+  for (int p = 0; p < n; ++p) {
+    r.bond_translation = std::min(r.bond_translation, l.translation[p]);
+    r.bond_rotation = std::min(r.bond_rotation, l.rotation[p]);
   }
   const double a = settings.rayleigh_fraction * r.rayleigh;
   const double b = settings.bond_fraction * std::min(r.bond_translation, r.bond_rotation);
@@ -164,6 +177,7 @@ TimeStepReport Simulation::prepare() {
   if (bonds.intact.size() != static_cast<size_t>(bond_model.size())) bonds.init(bond_model, state);
   if (bond_model.csr_start.empty()) bond_model.build_csr(n);
   mark_held_bonds();
+  apply_selective_mass_scaling();
   TimeStepReport r = stable_time_step();
   if (settings.dt > 0) {
     r.chosen = settings.dt;

@@ -1,7 +1,9 @@
 #pragma once
 // The DEM world: constant model data, mutable state, and the step as named stages
 // (docs/engine.md). Knows nothing of stems or machines.
+#include <algorithm>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -40,6 +42,24 @@ struct TimeStepReport {
   const char* limited_by = "";
 };
 
+// Each particle's own bond limits, s: sqrt(m / sum k) and sqrt(I / sum k_rot) over its bonds
+// (and a compliant clamp's spring); 1e300 where it has none (docs/physics.md, "Stable time step").
+struct ParticleStepLimits {
+  std::vector<double> translation, rotation;
+  double of(int p) const { return std::min(translation[p], rotation[p]); }
+};
+
+// What selective mass scaling did (Simulation::selective_mass_scaling; docs/engine.md).
+struct SelectiveScalingReport {
+  int listed = 0, scaled = 0;     // particles listed, and those whose mass it raised
+  double target = 0;              // s, the smallest bond limit of the particles not listed
+  double listed_limit = 0;        // s, the smallest bond limit of the listed ones before
+  double max_factor = 1;          // the largest factor on a particle's mass and inertia
+  double added_mass = 0;          // kg, the mass it added
+  double total_mass = 0;          // kg, the whole model's true mass
+  std::string describe() const;   // one line for a run log ("" when nothing was listed)
+};
+
 class Simulation {
  public:
   MaterialTable materials;
@@ -61,6 +81,15 @@ class Simulation {
   // A neighbour rebuild now, whatever the displacements (for benchmarks: its cost alone).
   void force_rebuild() { rebuild(); }
 
+  // Selective mass scaling (docs/engine.md, "Selective mass scaling"): prepare() raises the
+  // mass and moment of inertia of each listed particle whose own bond limit is below the
+  // smallest limit of the particles not listed, to that limit, so that a few stiff joins (a
+  // refined band's) do not set the stable step of the whole model (Abaqus's variable mass scaling
+  // to a target increment; here the target is the rest of the model's own). Their weight stays
+  // the true one; particles held by a clamp are left as they are. Empty: none.
+  std::vector<int> selective_mass_scaling;
+  const SelectiveScalingReport& selective_scaling_report() const { return selective_report_; }
+
   // Call once the particles, bonds and walls are in place.
   TimeStepReport prepare();
   // One step: kick and drift, walls, neighbours, forces (contacts, walls, bonds), then a
@@ -77,17 +106,21 @@ class Simulation {
 
   // Stable-step estimate (docs/physics.md, "Stable time step").
   TimeStepReport stable_time_step() const;
-  // The true (unscaled) mass of particle p, kg: model.mass / settings.mass_scaling once
-  // prepare() has applied the scaling.
-  double true_mass(int p) const { return model.mass[p] * true_mass_factor_; }
+  ParticleStepLimits particle_step_limits() const;
+  // The true (unscaled) mass of particle p, kg: model.mass / settings.mass_scaling (and / its
+  // selective factor) once prepare() has applied the scaling.
+  double true_mass(int p) const { return weight_mass(p) * true_mass_factor_; }
 
  private:
   void rebuild();
   void zero_forces();
   void apply_mass_scaling();
+  void apply_selective_mass_scaling();
   void mark_held_bonds();
+  // the mass gravity acts on (before the global scaling's true_mass_factor_)
+  double weight_mass(long p) const { return selective_factor_.empty() ? model.mass[p] : model.mass[p] / selective_factor_[p]; }
   void reset_force(long p) {
-    state.f[p] = model.mass[p] * weight_gravity_;
+    state.f[p] = weight_mass(p) * weight_gravity_;
     if (!external_force.empty()) state.f[p] += external_force[p];
     state.t[p].setZero();
   }
@@ -98,6 +131,8 @@ class Simulation {
   std::vector<std::uint8_t> bond_held_;  // per bond: 1 = passed by (mark_held_bonds)
   int held_bonds_ = 0;
   double true_mass_factor_ = 1;       // 1 / the mass scaling applied
+  std::vector<double> selective_factor_;  // per particle, the selective scaling's factor (empty: none)
+  SelectiveScalingReport selective_report_;
   Vec3 weight_gravity_ = Vec3::Zero();  // gravity x true_mass_factor_: the true weight from model.mass
 };
 

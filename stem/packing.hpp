@@ -25,6 +25,10 @@ struct BandSpec {
   // ratio x the coarse sphere radius / the band's; stem/lattice_transfer.hpp), or, false, break as
   // the given bonds do (brittle when those are): then a crack costs less energy in the band.
   bool match_fracture_energy = true;
+  // The spheres on the bonds that join the band to the coarse stem carry the mass that keeps
+  // their bond limit at the band's own (sim::Simulation::selective_mass_scaling), or, false,
+  // their true mass: the joins then set the stable step (docs/stem.md, "The join's mass").
+  bool join_mass_scaled = true;
   bool present() const { return width > 0; }
 };
 

@@ -41,6 +41,18 @@ BondSpec BondSpec::scaled_to(double r) const {
   return b;
 }
 
+std::vector<int> join_spheres(const sim::Simulation& s, const Packing& p) {
+  std::vector<char> on_join(p.sites.size(), 0);
+  for (int b = 0; b < s.bond_model.size(); ++b) {
+    const int i = s.bond_model.i[b], j = s.bond_model.j[b];
+    if (p.sites[i].band != p.sites[j].band) on_join[i] = on_join[j] = 1;
+  }
+  std::vector<int> out;
+  for (size_t k = 0; k < on_join.size(); ++k)
+    if (on_join[k]) out.push_back(static_cast<int>(k));
+  return out;
+}
+
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond) {
   const double area = sim::kPi * 0.25 * geo.diameter * geo.diameter;
@@ -49,6 +61,10 @@ SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo
   const BandBonds band = band_bonds(geo, mat, bond);
   SpecimenInfo info = build_specimen(s, p, area * geo.length, area, mat, bond, &band);
   info.band = describe_band(p, band);
+  // the joins are x interface_factor stiffer than the band's own bonds, and the band's spheres
+  // on them would set the stable step of the whole stem (x 0.58 with 6 rings): their mass is
+  // raised to the band's own limit instead (docs/stem.md, "The join's mass")
+  if (geo.band.join_mass_scaled) s.selective_mass_scaling = join_spheres(s, p);
   return info;
 }
 

@@ -109,6 +109,9 @@ struct BandBonds;
 SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double bulk_volume, double section_area,
                             const MaterialSpec& mat, const BondSpec& bond, const BandBonds* band = nullptr);
 
+// The spheres of the bonds that join a refined band to the coarse stem (both sides), as indices
+// of s (built from p by build_specimen).
+std::vector<int> join_spheres(const sim::Simulation& s, const Packing& p);
 // The stem cylinder (pack_cylinder) as above, with its refined band if geo has one.
 SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo,
                                      const MaterialSpec& mat, const BondSpec& bond);

@@ -5,6 +5,7 @@
 // the crack band rule. (A bending run through the band
 // is a scenario run, docs/stem.md "The refined band": the full bending test, 2 min with a band.)
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "scenario/lab_scenario.hpp"
@@ -236,4 +237,36 @@ TEST_CASE("The bond census leaves the join zone's unbreakable bonds out of the s
     CHECK(c.mean_sigma[f] < 1e10);  // a wood's strength, not the join zone's 1e12 x
     CHECK(c.mean_tau[f] < 1e10);
   }
+}
+
+TEST_CASE("The band's join spheres carry the mass that keeps the band's own step, under 1 % of the stem's",
+          "[band][mass_scaling]") {
+  const stem::CylinderSpec g = banded_stem();
+  const stem::Packing p = stem::pack_cylinder(g);
+  const auto setup = reduced_bending();
+  sim::Simulation scaled, plain;
+  stem::CylinderSpec g_true = g;
+  g_true.band.join_mass_scaled = false;
+  stem::build_cylinder_specimen(scaled, g, setup.materials, setup.bond);
+  stem::build_cylinder_specimen(plain, g_true, setup.materials, setup.bond);
+  CHECK(plain.selective_mass_scaling.empty());
+  // the listed spheres are those of the joins, on both sides, and only those
+  std::vector<char> on_join(p.sites.size(), 0);
+  for (int k = 0; k < scaled.bond_model.size(); ++k) {
+    const int i = scaled.bond_model.i[k], j = scaled.bond_model.j[k];
+    if (p.sites[i].band != p.sites[j].band) on_join[i] = on_join[j] = 1;
+  }
+  REQUIRE(!scaled.selective_mass_scaling.empty());
+  for (int q : scaled.selective_mass_scaling) CHECK(on_join[q]);
+  CHECK(static_cast<long>(scaled.selective_mass_scaling.size()) == std::count(on_join.begin(), on_join.end(), 1));
+  const auto r_plain = plain.prepare();
+  const auto r_scaled = scaled.prepare();
+  const sim::SelectiveScalingReport& rep = scaled.selective_scaling_report();
+  INFO(rep.describe() << "; steps " << r_plain.chosen << " and " << r_scaled.chosen << " s");
+  // the joins did set the step, and now the band's own bonds do
+  CHECK(rep.listed_limit < 0.8 * rep.target);
+  CHECK(r_scaled.chosen / r_plain.chosen == Approx(rep.target / rep.listed_limit).epsilon(1e-9));
+  // the mass added: two layers' worth of join spheres at most, under 1 % of this 12 mm stem (0.61 %;
+  // the cutting stem of 100 mm with its 6-ring band: 0.135 %, docs/stem.md)
+  CHECK(rep.added_mass / rep.total_mass < 1e-2);
 }
