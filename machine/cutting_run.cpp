@@ -275,6 +275,9 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
                                        face_cell);
   res.stubble_face = faces.stubble;
   res.free_face = faces.free_end;
+  // a stem that has not parted has no faces: the "stubble" would be the whole stem
+  if (res.separation_time < 0)
+    for (auto* f : {&res.stubble_face, &res.free_face}) *f = stem::not_measured(f->side);
   if (out) {
     for (const auto* f : {&res.stubble_face, &res.free_face})
       out->write_group(f->side < 0 ? "section/stubble" : "section/free",

@@ -6,6 +6,13 @@
 
 namespace stem {
 
+FaceQuality not_measured(int side) {
+  FaceQuality q;
+  q.side = side;
+  q.mean_height = q.rq = q.peak_to_valley = q.damage_mean = q.damage_max = q.torn_fraction = NAN;
+  return q;
+}
+
 FaceQuality face_quality(const SectionInput& in, int side) {
   const size_t n = in.position.size();
   if (in.radius.size() != n || in.side.size() != n || in.break_side.size() != in.breaks.size())

@@ -43,5 +43,8 @@ struct FaceQuality {
 
 // Throws sim::UserError on inconsistent input. A face with no sphere has columns = 0.
 FaceQuality face_quality(const SectionInput& in, int side);
+// The face of a stem that has not parted: no columns, every metric NaN (summary.csv "nan", which
+// `stemcut compare` leaves out of its means and findings).
+FaceQuality not_measured(int side);
 
 }  // namespace stem

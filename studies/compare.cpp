@@ -334,7 +334,8 @@ int compare(const BatchArgs& a) {
   std::string off_blade;
   for (const auto& c : cases) {
     if (!complete(c) || c.group != "edge") continue;
-    (c.label == "flat_to_stubble" ? rq_flat : rq_bevel).push_back(value(c, "stubble_rq"));
+    const double rq = value(c, "stubble_rq");  // NaN: the stem did not part, it has no face
+    if (!std::isnan(rq)) (c.label == "flat_to_stubble" ? rq_flat : rq_bevel).push_back(rq);
     if (!at_blade(c)) off_blade += (off_blade.empty() ? "" : "; ") + where(c);
   }
   auto listed = [](const std::vector<double>& v) {
@@ -353,7 +354,7 @@ int compare(const BatchArgs& a) {
   std::vector<double> ang, dmg;
   std::string elsewhere;
   for (const auto& c : cases)
-    if (c.group == "radial_angle" && complete(c)) {
+    if (c.group == "radial_angle" && complete(c) && !std::isnan(value(c, "stubble_damage_mean"))) {
       ang.push_back(c.angle);
       dmg.push_back(value(c, "stubble_damage_mean"));
       if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + c.id;

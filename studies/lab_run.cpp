@@ -176,11 +176,15 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   std::printf("[%s] at the blade: %ld of %ld broken bonds (%.1f %%) within %.3g mm of the blade's faces\n", name.c_str(),
               r.breaks_at_blade, r.broken_bonds, r.broken_bonds ? 100.0 * r.breaks_at_blade / r.broken_bonds : 0.0,
               machine::kAtBladeMargin * 1e3);
-  for (const auto* f : {&r.stubble_face, &r.free_face})
-    std::printf("[%s] %s face: %d columns, Rq %.3f mm, peak-to-valley %.3f mm, mean height %+.3f mm from the cut plane, "
-                "%d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
-                name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
-                f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
+  if (r.separation_time < 0) {
+    std::printf("[%s] faces: not measured (the free end has not parted from the stubble)\n", name.c_str());
+  } else {
+    for (const auto* f : {&r.stubble_face, &r.free_face})
+      std::printf("[%s] %s face: %d columns, Rq %.3f mm, peak-to-valley %.3f mm, mean height %+.3f mm from the cut "
+                  "plane, %d broken bonds at mean depth %.3f mm (max %.3f mm), torn %.0f %%\n",
+                  name.c_str(), f->side < 0 ? "stubble" : "free-end", f->columns, f->rq * 1e3, f->peak_to_valley * 1e3,
+                  f->mean_height * 1e3, f->broken_bonds, f->damage_mean * 1e3, f->damage_max * 1e3, 100 * f->torn_fraction);
+  }
   std::printf("[%s] the clamp holds %d spheres (%s%s, %s)\n", name.c_str(), r.clamped,
               setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
               setup.top_clamp_length > 0 ? (" and of the free end's last " + sim::fmt("%.3g", setup.top_clamp_length * 1e3) + " mm").c_str() : "",

@@ -236,6 +236,9 @@ add_test(NAME cli.cutting_reduced_runs_and_cuts
 add_test(NAME cli.cutting_reduced_with_band_severs_at_the_blade
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_band_cut.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting_band
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cutting_unparted_has_no_faces
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_unparted_cut.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting_unparted
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME output.cutting_h5py_reads_layout
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${PROJECT_BINARY_DIR}/test_out/cutting)
 set_tests_properties(cli.cutting_reduced_runs_and_cuts PROPERTIES FIXTURES_SETUP cutting_run)
