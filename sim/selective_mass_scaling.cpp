@@ -13,8 +13,9 @@
 namespace sim {
 
 void Simulation::apply_selective_mass_scaling() {
+  if (!selective_factor_.empty()) return;  // applied by an earlier prepare(): once only
   selective_report_ = {};
-  if (selective_mass_scaling.empty() || !selective_factor_.empty()) return;  // none, or done
+  if (selective_mass_scaling.empty()) return;
   const int n = model.size();
   std::vector<char> listed(n, 0), clamped(n, 0);
   for (int p : selective_mass_scaling) {
