@@ -265,19 +265,22 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   for (const auto& x : s.state.x)
     if (cw.mesh->contains(cw.state.orientation.inverse() * (x - cw.state.origin))) ++res.particles_inside_cutter;
   // the faces, measured where the pieces started: in columns of the band's spheres where it has
-  // one (the face lies in it), else of the stem's mean sphere
-  double face_cell = 0;
-  if (S.geometry.band.present())
-    for (int p = 0; p < s.model.size(); ++p)
-      face_cell = face_cell > 0 ? std::min(face_cell, 2 * s.model.radius[p]) : 2 * s.model.radius[p];
-  const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
-                                       b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness,
-                                       face_cell);
-  res.stubble_face = faces.stubble;
-  res.free_face = faces.free_end;
-  // a stem that has not parted has no faces: the "stubble" would be the whole stem
-  if (res.separation_time < 0)
-    for (auto* f : {&res.stubble_face, &res.free_face}) *f = stem::not_measured(f->side);
+  // one (the face lies in it), else of the stem's mean sphere. A stem that has not parted has no
+  // faces (its "stubble" would be the whole stem).
+  if (res.separation_time >= 0) {
+    double face_cell = 0;
+    if (S.geometry.band.present())
+      for (int p = 0; p < s.model.size(); ++p)
+        face_cell = face_cell > 0 ? std::min(face_cell, 2 * s.model.radius[p]) : 2 * s.model.radius[p];
+    const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
+                                         b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness,
+                                         face_cell);
+    res.stubble_face = faces.stubble;
+    res.free_face = faces.free_end;
+  } else {
+    res.stubble_face = stem::not_measured(-1);
+    res.free_face = stem::not_measured(+1);
+  }
   if (out) {
     for (const auto* f : {&res.stubble_face, &res.free_face})
       out->write_group(f->side < 0 ? "section/stubble" : "section/free",

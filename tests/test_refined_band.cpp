@@ -250,11 +250,14 @@ TEST_CASE("The band's join spheres carry the mass that keeps the band's own step
   stem::build_cylinder_specimen(scaled, g, setup.materials, setup.bond);
   stem::build_cylinder_specimen(plain, g_true, setup.materials, setup.bond);
   CHECK(plain.selective_mass_scaling.empty());
-  // the listed spheres are those of the joins, on both sides, and only those
+  // the listed spheres are those of the joins, on both sides, and only those: told here by the
+  // spheres' radii (a join bonds a band sphere to a coarse one), not by the packing's band flag
+  // that join_spheres reads
+  REQUIRE(p.band_radius < 0.9 * g.particle_radius);
   std::vector<char> on_join(p.sites.size(), 0);
   for (int k = 0; k < scaled.bond_model.size(); ++k) {
     const int i = scaled.bond_model.i[k], j = scaled.bond_model.j[k];
-    if (p.sites[i].band != p.sites[j].band) on_join[i] = on_join[j] = 1;
+    if (std::abs(scaled.model.radius[i] - scaled.model.radius[j]) > 0.1 * g.particle_radius) on_join[i] = on_join[j] = 1;
   }
   REQUIRE(!scaled.selective_mass_scaling.empty());
   for (int q : scaled.selective_mass_scaling) CHECK(on_join[q]);
