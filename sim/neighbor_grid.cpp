@@ -1,81 +1,172 @@
 #include "sim/neighbor_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sim {
+
+namespace {
+
+// At most this many size classes: radii spread over more than a factor 2^kMaxClasses share the
+// last class (correct, only slower).
+constexpr int kMaxClasses = 4;
+
+// A hashed grid's cell coordinates are clamped to [0, kMaxCoord] (21 bits each in the key): a
+// clamp is monotone and moves no two coordinates further apart, so two particles within a cell
+// edge still fall in the same or adjacent cells (only a blown-up run's far spheres are clamped).
+constexpr int kMaxCoord = (1 << 21) - 1;
+// Cell coordinate of position p along an axis: clamped in floating point before the conversion
+// (a blown-up run's coordinates would overflow an int).
+int cell_coord(double p, double lo, double edge, int dims) {
+  return static_cast<int>(std::min(static_cast<double>(dims - 1), (p - lo) / edge));
+}
+std::uint64_t cell_key(int x, int y, int z) {
+  return (static_cast<std::uint64_t>(z) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(x);
+}
+// Bucket of a cell key in a table of `mask + 1` (a power of two) buckets (a 64-bit mix, splitmix64's).
+long bucket_of(std::uint64_t k, std::uint64_t mask) {
+  k ^= k >> 30;
+  k *= 0xbf58476d1ce4e5b9ULL;
+  k ^= k >> 27;
+  k *= 0x94d049bb133111ebULL;
+  k ^= k >> 31;
+  return static_cast<long>(k & mask);
+}
+
+}  // namespace
+
+// The pairs of particle i with the particles of grid g in the 27 cells around it (with own: of
+// i's class, only j > i), appended as (min, max). Raw pointers: the appends cannot move them.
+template <bool Hashed>
+void NeighborGrid::find_pairs(const ClassGrid& g, int i, bool own, const std::vector<Vec3>& x,
+                              const std::vector<double>& r, const Vec3& lo, double skin,
+                              std::vector<std::pair<int, int>>& pairs) {
+  const int* start = g.cell_start.data();
+  const int* items = g.cell_items.data();
+  const std::uint64_t* keys = g.item_cell.data();
+  const std::uint64_t mask = static_cast<std::uint64_t>(g.cell_start.size() - 2);
+  const Vec3 xi = x[i];
+  const double ri = r[i];
+  int cc[3];
+  for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge[d], g.dims[d]);
+  const int dims0 = g.dims[0], dims1 = g.dims[1], dims2 = g.dims[2];
+  for (int z = std::max(0, cc[2] - 1); z <= std::min(dims2 - 1, cc[2] + 1); ++z)
+    for (int y = std::max(0, cc[1] - 1); y <= std::min(dims1 - 1, cc[1] + 1); ++y)
+      for (int xx = std::max(0, cc[0] - 1); xx <= std::min(dims0 - 1, cc[0] + 1); ++xx) {
+        long c;
+        std::uint64_t key = 0;
+        if constexpr (Hashed) {
+          key = cell_key(xx, y, z);
+          c = bucket_of(key, mask);  // the bucket holds this cell's items and maybe other cells'
+        } else {
+          c = (static_cast<long>(z) * dims1 + y) * dims0 + xx;
+        }
+        for (int k = start[c], e = start[c + 1]; k < e; ++k) {
+          if constexpr (Hashed)
+            if (keys[k] != key) continue;
+          const int j = items[k];
+          if (own && j <= i) continue;
+          const double cut = ri + r[j] + skin;
+          if ((x[j] - xi).squaredNorm() < cut * cut) pairs.emplace_back(std::min(i, j), std::max(i, j));
+        }
+      }
+}
 
 void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& r, double skin,
                          std::vector<std::pair<int, int>>& pairs) {
   pairs.clear();
   const int n = static_cast<int>(x.size());
   if (n == 0) return;
-  double rmax = 0;
+  double rmin = r[0], rmax = r[0];
   Vec3 lo = x[0], hi = x[0];
   for (int i = 0; i < n; ++i) {
+    rmin = std::min(rmin, r[i]);
     rmax = std::max(rmax, r[i]);
     lo = lo.cwiseMin(x[i]);
     hi = hi.cwiseMax(x[i]);
   }
-  // A cell of edge >= the largest interaction distance: neighbours are in the 27 cells around.
-  const double h = 2 * rmax + skin;
-  // Cell edge per axis: at least h, and coarse enough that no axis has more than 1024 cells.
-  // Coarser still if the box is huge for its particle count (a run that blows up scatters
-  // its spheres): never more than ~4 cells per particle, so memory stays O(N).
-  int dims[3];
-  double edge[3];
-  for (int d = 0; d < 3; ++d) {
+  for (int d = 0; d < 3; ++d)
     if (!std::isfinite(lo[d]) || !std::isfinite(hi[d])) throw UserError("neighbour grid: a particle position is not finite");
-    edge[d] = std::max(h, (hi[d] - lo[d]) / 1000.0);
+  // Size classes by octave of the radius above the smallest: class k holds r in [2^k, 2^(k+1)) rmin.
+  auto octave = [&](double ri) {
+    if (!(rmin > 0)) return 0;
+    return std::min(kMaxClasses - 1, static_cast<int>(std::floor(std::log2(ri / rmin))));
+  };
+  std::array<int, kMaxClasses> used{}, index_of{};  // index_of: octave -> class (empty octaves dropped)
+  class_of_.resize(n);
+  for (int i = 0; i < n; ++i) used[octave(r[i])] = 1;
+  int nclass = 0;
+  for (int k = 0; k < kMaxClasses; ++k)
+    if (used[k]) index_of[k] = nclass++;
+  grids_.resize(nclass);
+  for (auto& g : grids_) {
+    g.members.clear();
+    g.rmax = 0;
   }
-  const double max_cells = std::max(64.0, 4.0 * n);
-  for (;;) {
+  for (int i = 0; i < n; ++i) {
+    const int c = index_of[octave(r[i])];
+    class_of_[i] = c;
+    grids_[c].members.push_back(i);  // ascending i
+    grids_[c].rmax = std::max(grids_[c].rmax, r[i]);
+  }
+
+  for (ClassGrid& g : grids_) {
+    const int m = static_cast<int>(g.members.size());
+    // A cell of edge >= the class's largest interaction distance with a class of its own size or
+    // smaller: those neighbours are in the 27 cells around. Dense while the box holds at most ~4
+    // cells per particle of the class (and no axis more than 1024), hashed beyond.
+    const double h = 2 * g.rmax + skin;
     double cells = 1;
     for (int d = 0; d < 3; ++d) {
-      dims[d] = static_cast<int>((hi[d] - lo[d]) / edge[d]) + 1;
-      cells *= dims[d];
+      g.edge[d] = h;
+      g.dims[d] = static_cast<int>(std::min(static_cast<double>(kMaxCoord), std::floor((hi[d] - lo[d]) / h))) + 1;
+      cells *= g.dims[d];
     }
-    if (cells <= max_cells) break;
-    for (double& e : edge) e *= 1.5;
+    g.hashed = cells > std::max(64.0, 4.0 * m) || g.dims[0] > 1024 || g.dims[1] > 1024 || g.dims[2] > 1024;
+    long ncell = static_cast<long>(cells);
+    std::uint64_t mask = 0;
+    if (g.hashed) {
+      long t = 1;
+      while (t < 2L * m) t <<= 1;
+      ncell = t;
+      mask = static_cast<std::uint64_t>(t - 1);
+    }
+    g.cell_of.resize(m);
+    g.cell_start.assign(ncell + 1, 0);
+    for (int q = 0; q < m; ++q) {
+      const Vec3& p = x[g.members[q]];
+      int cc[3];
+      for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge[d], g.dims[d]);
+      const long c = g.hashed ? bucket_of(cell_key(cc[0], cc[1], cc[2]), mask)
+                              : (static_cast<long>(cc[2]) * g.dims[1] + cc[1]) * g.dims[0] + cc[0];
+      g.cell_of[q] = static_cast<int>(c);
+      ++g.cell_start[c + 1];
+    }
+    for (long c = 0; c < ncell; ++c) g.cell_start[c + 1] += g.cell_start[c];
+    g.cell_items.resize(m);
+    g.fill.assign(g.cell_start.begin(), g.cell_start.end() - 1);
+    for (int q = 0; q < m; ++q) g.cell_items[g.fill[g.cell_of[q]]++] = g.members[q];  // ascending i per cell
+    if (g.hashed) {
+      g.item_cell.resize(m);
+      for (int k = 0; k < m; ++k) {
+        const Vec3& p = x[g.cell_items[k]];
+        int cc[3];
+        for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge[d], g.dims[d]);
+        g.item_cell[k] = cell_key(cc[0], cc[1], cc[2]);
+      }
+    }
   }
-  const long ncell = static_cast<long>(dims[0]) * dims[1] * dims[2];
-  cell_of_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
-  auto coord = [&](const Vec3& p, int d) {
-    return std::min(dims[d] - 1, static_cast<int>((p[d] - lo[d]) / edge[d]));
-  };
-  for (int i = 0; i < n; ++i) {
-    const long c = (static_cast<long>(coord(x[i], 2)) * dims[1] + coord(x[i], 1)) * dims[0] +
-                   coord(x[i], 0);
-    cell_of_[i] = static_cast<int>(c);
-    ++cell_start_[c + 1];
-  }
-  for (long c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_items_.resize(n);
-  std::vector<int>& fill = fill_;
-  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;  // ascending i per cell
 
   for (int i = 0; i < n; ++i) {
-    const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = cx + dx;
-          if (xx < 0 || xx >= dims[0]) continue;
-          const long c = (static_cast<long>(z) * dims[1] + y) * dims[0] + xx;
-          for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const int j = cell_items_[k];
-            if (j <= i) continue;
-            const double cut = r[i] + r[j] + skin;
-            if ((x[j] - x[i]).squaredNorm() < cut * cut) pairs.emplace_back(i, j);
-          }
-        }
-      }
+    const int ci = class_of_[i];
+    // its own class (pairs j > i) and every larger class (each such pair found from i only)
+    for (int cg = ci; cg < nclass; ++cg) {
+      const ClassGrid& g = grids_[cg];
+      if (g.hashed)
+        find_pairs<true>(g, i, cg == ci, x, r, lo, skin, pairs);
+      else
+        find_pairs<false>(g, i, cg == ci, x, r, lo, skin, pairs);
     }
   }
   std::sort(pairs.begin(), pairs.end());

@@ -1,5 +1,6 @@
 // The neighbour grid returns exactly the brute-force pairs.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "sim/neighbor_grid.hpp"
@@ -23,5 +24,47 @@ TEST_CASE("Neighbour grid equals brute force on random packings", "[grid]") {
     INFO("trial " << trial << ": grid " << pairs.size() << " pairs, brute force " << ref.size());
     CHECK(!ref.empty());
     CHECK(pairs == ref);
+  }
+}
+
+TEST_CASE("Neighbour grid equals brute force with size classes: a fine band in a coarse stem, and a wide spread",
+          "[grid]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  // a coarse block of 0.5 mm spheres with a band of 0.22 mm ones across it (two classes), then
+  // radii spread over a factor 40 (more octaves than the grid keeps classes: the top ones merged)
+  // (trial 2: the band, and 60 spheres flung across a box 30 times the block's size: the grid is hashed)
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<sim::Vec3> x;
+    std::vector<double> r;
+    for (int i = 0; i < 2500; ++i) {
+      const sim::Vec3 p(0.012 * u(rng), 0.006 * u(rng), 0.006 * u(rng));
+      const bool band = p.x() > 0.004 && p.x() < 0.008;
+      x.push_back(p);
+      r.push_back(trial != 1 ? (band ? 0.22e-3 : 0.5e-3) : 0.05e-3 * std::pow(40.0, u(rng)));
+    }
+    if (trial == 2)
+      for (int i = 0; i < 60; ++i) {
+        x.emplace_back(0.36 * u(rng) - 0.18, 0.18 * u(rng) - 0.09, 0.18 * u(rng) - 0.09);
+        r.push_back(i % 2 ? 0.22e-3 : 0.5e-3);
+        if (i % 10 == 0) {  // some in pairs close enough to be listed
+          x.push_back(x.back() + sim::Vec3(0.6e-3, 0.2e-3, 0));
+          r.push_back(0.5e-3);
+        }
+      }
+    const double skin = 0.1e-3;
+    sim::NeighborGrid g;
+    std::vector<std::pair<int, int>> pairs;
+    g.build(x, r, skin, pairs);
+    const auto ref = sim::brute_force_pairs(x, r, skin);
+    INFO("trial " << trial << ": " << g.classes() << " classes, grid " << pairs.size() << " pairs, brute force " << ref.size());
+    CHECK(g.classes() == (trial != 1 ? 2 : 4));
+    if (trial != 1) CHECK(g.hashed() == (trial == 2));  // (trial 1's few smallest spheres are sparse: hashed too)
+    CHECK(!ref.empty());
+    CHECK(pairs == ref);
+    // a second build with the grid warm gives the same list
+    std::vector<std::pair<int, int>> again;
+    g.build(x, r, skin, again);
+    CHECK(again == ref);
   }
 }
