@@ -41,7 +41,7 @@ long bucket_of(std::uint64_t k, std::uint64_t mask) {
 template <bool Hashed>
 void NeighborGrid::find_pairs(const ClassGrid& g, int i, bool own, const std::vector<Vec3>& x,
                               const std::vector<double>& r, const Vec3& lo, double skin,
-                              std::vector<std::pair<int, int>>& pairs) {
+                              std::vector<std::pair<int, int>>& pairs, double* clearance) {
   const int* start = g.cell_start.data();
   const int* items = g.cell_items.data();
   const std::uint64_t* keys = g.item_cell.data();
@@ -51,6 +51,7 @@ void NeighborGrid::find_pairs(const ClassGrid& g, int i, bool own, const std::ve
   int cc[3];
   for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge[d], g.dims[d]);
   const int dims0 = g.dims[0], dims1 = g.dims[1], dims2 = g.dims[2];
+  const double clear = NeighborGrid::kClearSkins * skin;
   for (int z = std::max(0, cc[2] - 1); z <= std::min(dims2 - 1, cc[2] + 1); ++z)
     for (int y = std::max(0, cc[1] - 1); y <= std::min(dims1 - 1, cc[1] + 1); ++y)
       for (int xx = std::max(0, cc[0] - 1); xx <= std::min(dims0 - 1, cc[0] + 1); ++xx) {
@@ -68,15 +69,52 @@ void NeighborGrid::find_pairs(const ClassGrid& g, int i, bool own, const std::ve
           const int j = items[k];
           if (own && j <= i) continue;
           const double cut = ri + r[j] + skin;
-          if ((x[j] - xi).squaredNorm() < cut * cut) pairs.emplace_back(std::min(i, j), std::max(i, j));
+          const double d2 = (x[j] - xi).squaredNorm();
+          if (d2 < cut * cut) {
+            pairs.emplace_back(std::min(i, j), std::max(i, j));
+            if (clearance) clearance[i] = clearance[j] = skin;  // not flying free
+          } else if (clearance) {
+            const double near = ri + r[j] + clear;
+            if (d2 < near * near) clearance[i] = clearance[j] = skin;  // unlisted, but nearer than clear
+          }
         }
       }
 }
 
+// Whether particle i (listed with none) has no other particle's surface within `clear` of its
+// own: every grid's cells within reach r_i + r_max(grid) + clear of i's cell are searched, and a
+// particle in no such cell lies beyond the searched block's faces, at least that reach away.
+bool NeighborGrid::flies_free(int i, const std::vector<Vec3>& x, const std::vector<double>& r, const Vec3& lo,
+                              double clear) const {
+  const Vec3 xi = x[i];
+  const double ri = r[i];
+  for (const ClassGrid& g : grids_) {
+    const int reach = static_cast<int>(std::ceil((ri + g.rmax + clear) / g.edge[0]));
+    const std::uint64_t mask = static_cast<std::uint64_t>(g.cell_start.size() - 2);
+    int cc[3];
+    for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge[d], g.dims[d]);
+    for (int z = std::max(0, cc[2] - reach); z <= std::min(g.dims[2] - 1, cc[2] + reach); ++z)
+      for (int y = std::max(0, cc[1] - reach); y <= std::min(g.dims[1] - 1, cc[1] + reach); ++y)
+        for (int xx = std::max(0, cc[0] - reach); xx <= std::min(g.dims[0] - 1, cc[0] + reach); ++xx) {
+          const std::uint64_t key = cell_key(xx, y, z);
+          const long c = g.hashed ? bucket_of(key, mask) : (static_cast<long>(z) * g.dims[1] + y) * g.dims[0] + xx;
+          for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+            if (g.hashed && g.item_cell[k] != key) continue;
+            const int j = g.cell_items[k];
+            if (j == i) continue;
+            const double near = ri + r[j] + clear;
+            if ((x[j] - xi).squaredNorm() < near * near) return false;
+          }
+        }
+  }
+  return true;
+}
+
 void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& r, double skin,
-                         std::vector<std::pair<int, int>>& pairs) {
+                         std::vector<std::pair<int, int>>& pairs, std::vector<double>* clearance) {
   pairs.clear();
   const int n = static_cast<int>(x.size());
+  if (clearance) clearance->assign(n, kClearSkins * skin);
   if (n == 0) return;
   double rmin = r[0], rmax = r[0];
   Vec3 lo = x[0], hi = x[0];
@@ -163,12 +201,18 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // its own class (pairs j > i) and every larger class (each such pair found from i only)
     for (int cg = ci; cg < nclass; ++cg) {
       const ClassGrid& g = grids_[cg];
+      double* c = clearance ? clearance->data() : nullptr;
       if (g.hashed)
-        find_pairs<true>(g, i, cg == ci, x, r, lo, skin, pairs);
+        find_pairs<true>(g, i, cg == ci, x, r, lo, skin, pairs, c);
       else
-        find_pairs<false>(g, i, cg == ci, x, r, lo, skin, pairs);
+        find_pairs<false>(g, i, cg == ci, x, r, lo, skin, pairs, c);
     }
   }
+  // The spheres listed with none and with no unlisted neighbour nearer than the larger clearance
+  // so far (the 27 cells): searched wider to confirm it, else the skin.
+  if (clearance)
+    for (int i = 0; i < n; ++i)
+      if ((*clearance)[i] > skin && !flies_free(i, x, r, lo, kClearSkins * skin)) (*clearance)[i] = skin;
   std::sort(pairs.begin(), pairs.end());
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Neighbour search in O(N): uniform cell grids with a Verlet skin. Pairs (i < j) whose
 // surfaces are closer than `skin` are listed; the list stays valid until some particle has
-// moved more than skin / 2 since the build (needs_rebuild in sim/stages.hpp checks it each step).
+// moved more than its allowance since the build (allowed_displacement in sim/stages.hpp: half a
+// skin, or more for a sphere flying free; Simulation::step checks it each step).
 //
 // Polydisperse packings (a refined band of small spheres in a coarse stem) get one grid per size
 // class, each with cells sized for its own largest sphere: a single grid sized for the largest
@@ -28,8 +29,12 @@ namespace sim {
 class NeighborGrid {
  public:
   // Builds the list of pairs with |xi - xj| < ri + rj + skin, sorted by (i, j).
+  // With `clearance`: per particle a lower bound, at this build, on its surface gap to every
+  // particle it is not listed with: kClearSkins x skin for a sphere flying free (listed with
+  // none, and no other surface that near), else the skin (any unlisted pair is a skin apart).
   void build(const std::vector<Vec3>& x, const std::vector<double>& r, double skin,
-             std::vector<std::pair<int, int>>& pairs);
+             std::vector<std::pair<int, int>>& pairs, std::vector<double>* clearance = nullptr);
+  static constexpr double kClearSkins = 4;
   // The size classes of the last build (1 for a packing whose radii lie within a factor 2).
   int classes() const { return static_cast<int>(grids_.size()); }
   // Whether the last build hashed any class's cells (sparse box).
@@ -51,7 +56,8 @@ class NeighborGrid {
   };
   template <bool Hashed>
   static void find_pairs(const ClassGrid& g, int i, bool own, const std::vector<Vec3>& x, const std::vector<double>& r,
-                         const Vec3& lo, double skin, std::vector<std::pair<int, int>>& pairs);
+                         const Vec3& lo, double skin, std::vector<std::pair<int, int>>& pairs, double* clearance);
+  bool flies_free(int i, const std::vector<Vec3>& x, const std::vector<double>& r, const Vec3& lo, double clear) const;
   std::vector<ClassGrid> grids_;  // kept between builds: no allocation once warm
   std::vector<int> class_of_;
 };

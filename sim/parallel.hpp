@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "sim/types.hpp"
 
@@ -63,6 +64,27 @@ inline double parallel_max(long n, F&& f) {
 #pragma omp parallel for schedule(static) reduction(max : m)
   for (long i = 0; i < n; ++i) m = std::max(m, f(i));
   return m;
+}
+
+// The largest values of the two parts of f(i) = {a, b} over [0, n) (each part's own maximum).
+template <class F>
+inline std::pair<double, double> parallel_max2(long n, F&& f) {
+  double ma = 0, mb = 0;
+  if (n <= kParallelMin || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) {
+      const auto [a, b] = f(i);
+      ma = std::max(ma, a);
+      mb = std::max(mb, b);
+    }
+    return {ma, mb};
+  }
+#pragma omp parallel for schedule(static) reduction(max : ma, mb)
+  for (long i = 0; i < n; ++i) {
+    const auto [a, b] = f(i);
+    ma = std::max(ma, a);
+    mb = std::max(mb, b);
+  }
+  return {ma, mb};
 }
 
 }  // namespace sim

@@ -204,22 +204,25 @@ void Simulation::step() {
   const int n = model.size();
   const double h = 0.5 * dt;
   drive_clamps(clamps, state, time, dt);
-  // Stage 1: first half kick and drift (velocity Verlet); the forces, once used, restart
-  // from gravity and the external loads; and how far the spheres moved since the last build.
-  const double d2max = parallel_max(n, [&](long p) {
+  // Stage 1: walls move (prescribed or set by a coupled body); first half kick and drift
+  // (velocity Verlet); the forces, once used, restart from gravity and the external loads; and
+  // how far each sphere moved since the last build, against how far it may (allowed_displacement).
+  move_walls(walls, time, dt);
+  const double wmax = walls_moved(walls);
+  const auto [d2max, over] = parallel_max2(n, [&](long p) {
     state.v[p] += h * model.inv_mass[p] * state.f[p];
     state.w[p] += h * model.inv_inertia[p] * state.t[p];
     state.x[p] += dt * state.v[p];
     reset_force(p);
-    return (state.x[p] - scratch_.x_at_build[p]).squaredNorm();
+    const double d2 = (state.x[p] - scratch_.x_at_build[p]).squaredNorm();
+    const double allowed = allowed_displacement(scratch_, p, wmax);
+    return std::pair<double, double>{d2, allowed > 0 && d2 < allowed * allowed ? 0.0 : 1.0};
   });
-  // Stage 2: walls move (prescribed or set by a coupled body), neighbours if needed.
-  move_walls(walls, time, dt);
-  // A sphere that moved more than 1000 skins since the last neighbour build (d^2 > 1e6 skin^2)
-  // has blown up: say so now, before the neighbour search chases it.
+  // Stage 2: neighbours if needed. A sphere that moved more than 1000 skins since the last
+  // neighbour build (d^2 > 1e6 skin^2) has blown up: say so now, before the search chases it.
   const double skin = scratch_.skin;
   if (!(d2max < 1e6 * skin * skin)) check_blow_up(true);
-  if (needs_rebuild(walls, scratch_, std::sqrt(d2max))) rebuild();
+  if (over > 0) rebuild();
   // Stage 3: forces at the new positions. The incremental laws use the mid-step velocities,
   // which makes their displacement increments exact: v_half dt = x(t+dt) - x(t).
   pair_contacts(model, materials, state, dt, contacts_, scratch_);

@@ -103,6 +103,7 @@ class Simulation {
   // prepare(); their relative motion is zero, so they never leave their stress-free start).
   int held_bond_count() const { return held_bonds_; }
   int contact_count() const;  // particle-particle pairs in contact now
+  double neighbour_skin() const { return scratch_.skin; }  // m, the Verlet skin prepare() chose
 
   // Stable-step estimate (docs/physics.md, "Stable time step").
   TimeStepReport stable_time_step() const;

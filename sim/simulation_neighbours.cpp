@@ -5,6 +5,7 @@
 #include "sim/stages.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "sim/parallel.hpp"
 
@@ -26,10 +27,10 @@ void move_walls(std::vector<Wall>& walls, double time, double dt) {
   }
 }
 
-bool needs_rebuild(const std::vector<Wall>& walls, const StepScratch& scratch, double dmax) {
+double walls_moved(const std::vector<Wall>& walls) {
   double wmax = 0;
   for (const auto& w : walls) wmax = std::max(wmax, w.moved_since_build());
-  return 2 * dmax >= scratch.skin || dmax + wmax >= scratch.skin;
+  return wmax;
 }
 
 void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, std::vector<Wall>& walls,
@@ -51,7 +52,7 @@ void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, 
   const bool rolls = contacts.keeps_rolling;
   std::vector<Vec3>& old_roll = scratch.spare_roll;
   old_roll.swap(roll);
-  scratch.grid.build(state.x, model.radius, scratch.skin, pairs);
+  scratch.grid.build(state.x, model.radius, scratch.skin, pairs, &scratch.clearance);
   const size_t np = pairs.size();
   hist.assign(np, Vec3::Zero());
   touch.assign(np, 0);
@@ -87,6 +88,11 @@ void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, 
   }
   scratch.x_at_build = state.x;
   // Wall candidate lists: particles within the skin of each wall, history kept by particle.
+  // A particle that is not a wall's candidate is at least a skin from it; one flying free (its
+  // clearance from the other particles more than a skin) is asked again with the larger margin.
+  const double skin = scratch.skin, far = NeighborGrid::kClearSkins * skin;
+  auto& wall_clear = scratch.wall_clearance;
+  wall_clear.assign(n, std::numeric_limits<double>::infinity());
   scratch.spare_slots.resize(walls.size());
   scratch.slot_out.resize(walls.size());
   for (size_t wi = 0; wi < walls.size(); ++wi) {
@@ -96,7 +102,12 @@ void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, 
     w.state.slots.clear();
     std::vector<char>& near = scratch.wall_near;
     near.assign(n, 0);
-    parallel_for_dynamic(n, kParallelMin, [&](long p) { near[p] = wall_near(w, state.x[p], model.radius[p], scratch.skin); });
+    parallel_for_dynamic(n, kParallelMin, [&](long p) {
+      near[p] = wall_near(w, state.x[p], model.radius[p], skin);
+      if (near[p]) return;
+      const double gap = scratch.clearance[p] > skin && !wall_near(w, state.x[p], model.radius[p], far) ? far : skin;
+      wall_clear[p] = std::min(wall_clear[p], gap);
+    });
     size_t b = 0;
     for (int p = 0; p < n; ++p) {
       if (!near[p]) continue;

@@ -42,6 +42,10 @@ struct StepScratch {
   NeighborGrid grid;
   std::vector<Vec3> x_at_build;                   // positions at the last neighbour build
   double skin = 0;                                // m
+  // Per particle, at the last build (sim/neighbor_grid.hpp): a lower bound on its surface gap to
+  // every particle it is not listed with, m (the skin, or kClearSkins skins for a sphere flying
+  // free), and to every wall it is not a candidate of (infinite when it is every wall's).
+  std::vector<double> clearance, wall_clearance;
   // spare storage of the last list and history, and the rebuild's own scratch
   std::vector<std::pair<int, int>> spare_pairs;
   std::vector<Vec3> spare_hist, spare_roll;
@@ -54,9 +58,15 @@ struct StepScratch {
 // Neighbours (simulation_neighbours.cpp).
 // Walls on their prescribed path, or on the velocity a coupled body set, to the end of the step.
 void move_walls(std::vector<Wall>& walls, double time, double dt);
-// True when a particle (largest displacement `dmax` since the build) or a wall has moved far
-// enough that the lists may miss a contact.
-bool needs_rebuild(const std::vector<Wall>& walls, const StepScratch& scratch, double dmax);
+// The farthest any wall has moved since the last build (its travel bound, Wall::moved_since_build), m.
+double walls_moved(const std::vector<Wall>& walls);
+// How far particle p may have moved since the last build, m, with the walls moved by `wmax`,
+// before the lists may miss a contact: half its clearance (two particles that each moved less
+// than half their clearance cannot close a gap of the larger), and its wall clearance less the
+// walls' travel. A pair listed at the build, or a wall's candidate, is computed every step.
+inline double allowed_displacement(const StepScratch& scratch, long p, double wmax) {
+  return std::min(0.5 * scratch.clearance[p], scratch.wall_clearance[p] - wmax);
+}
 // New pair and wall-candidate lists, carrying the history of what persists.
 void rebuild_neighbours(const ParticleModel& model, const ParticleState& state, std::vector<Wall>& walls,
                         PairContacts& contacts, StepScratch& scratch);

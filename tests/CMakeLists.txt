@@ -1,6 +1,6 @@
 add_executable(stemcut_tests
   test_main.cpp test_hertz.cpp test_tangential.cpp test_rolling_resistance.cpp test_bond.cpp test_bond_softening.cpp test_csv.cpp test_result_files.cpp test_beam.cpp
-  test_energy.cpp test_grid.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
+  test_energy.cpp test_grid.cpp test_rebuild_clearance.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
   test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
   test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_simulator_spread.cpp test_findings.cpp test_mass_scaling.cpp

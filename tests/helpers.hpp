@@ -22,6 +22,19 @@ inline int add_sphere(sim::Simulation& s, double r, const sim::Vec3& x, double d
   return i;
 }
 
+// A cubic block of n x n x n spheres of radius r, `pitch` apart from `corner` on, each bonded to
+// its face neighbours (a stiff, strong bond: the block moves as one). Returns the first index.
+inline int add_bonded_block(sim::Simulation& s, int n, double r, double pitch, const sim::Vec3& corner) {
+  const int first = s.model.size();
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) add_sphere(s, r, corner + sim::Vec3(x * pitch, y * pitch, z * pitch));
+  for (int a = first; a < s.model.size(); ++a)
+    for (int b = a + 1; b < s.model.size(); ++b)
+      if ((s.state.x[a] - s.state.x[b]).norm() < 1.1 * pitch) s.bond_model.add(a, b, {1e13, 4e12, 1e12, 1e12, r});
+  return first;
+}
+
 inline sim::Wall plane_wall(const sim::Vec3& point, const sim::Vec3& normal, int material = 1) {
   sim::Wall w;
   w.name = "plane";

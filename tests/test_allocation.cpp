@@ -32,13 +32,7 @@ TEST_CASE("A warmed-up rebuild allocates nothing: a bonded block flying past a w
   const double r = 0.5e-3, pitch = 1.02e-3;
   // a 6 x 6 x 6 block of bonded spheres, its bottom layer just above a plane wall (within the
   // skin: in the wall's candidate list, not touching), moving parallel to it at 2 m/s
-  for (int z = 0; z < 6; ++z)
-    for (int y = 0; y < 6; ++y)
-      for (int x = 0; x < 6; ++x) testing::add_sphere(s, r, sim::Vec3(x * pitch, y * pitch, r + 0.05e-3 + z * pitch));
-  const int n = s.model.size();
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      if ((s.state.x[a] - s.state.x[b]).norm() < 1.1 * pitch) s.bond_model.add(a, b, {1e13, 4e12, 1e12, 1e12, r});
+  testing::add_bonded_block(s, 6, r, pitch, sim::Vec3(0, 0, r + 0.05e-3));
   for (auto& v : s.state.v) v = sim::Vec3(2.0, 0, 0);
   s.add_wall(testing::plane_wall(sim::Vec3::Zero(), sim::Vec3::UnitZ()));
   s.prepare();
