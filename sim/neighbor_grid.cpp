@@ -49,7 +49,7 @@ void NeighborGrid::find_pairs(const ClassGrid& g, int i, bool own, const std::ve
   const Vec3 xi = x[i];
   const double ri = r[i];
   int cc[3];
-  for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge[d], g.dims[d]);
+  for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge, g.dims[d]);
   const int dims0 = g.dims[0], dims1 = g.dims[1], dims2 = g.dims[2];
   const double clear = NeighborGrid::kClearSkins * skin;
   for (int z = std::max(0, cc[2] - 1); z <= std::min(dims2 - 1, cc[2] + 1); ++z)
@@ -89,10 +89,10 @@ bool NeighborGrid::flies_free(int i, const std::vector<Vec3>& x, const std::vect
   const Vec3 xi = x[i];
   const double ri = r[i];
   for (const ClassGrid& g : grids_) {
-    const int reach = static_cast<int>(std::ceil((ri + g.rmax + clear) / g.edge[0]));
+    const int reach = static_cast<int>(std::ceil((ri + g.rmax + clear) / g.edge));
     const std::uint64_t mask = static_cast<std::uint64_t>(g.cell_start.size() - 2);
     int cc[3];
-    for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge[d], g.dims[d]);
+    for (int d = 0; d < 3; ++d) cc[d] = cell_coord(xi[d], lo[d], g.edge, g.dims[d]);
     for (int z = std::max(0, cc[2] - reach); z <= std::min(g.dims[2] - 1, cc[2] + reach); ++z)
       for (int y = std::max(0, cc[1] - reach); y <= std::min(g.dims[1] - 1, cc[1] + reach); ++y)
         for (int xx = std::max(0, cc[0] - reach); xx <= std::min(g.dims[0] - 1, cc[0] + reach); ++xx) {
@@ -155,9 +155,9 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // smaller: those neighbours are in the 27 cells around. Dense while the box holds at most ~4
     // cells per particle of the class (and no axis more than 1024), hashed beyond.
     const double h = 2 * g.rmax + skin;
+    g.edge = h;
     double cells = 1;
     for (int d = 0; d < 3; ++d) {
-      g.edge[d] = h;
       g.dims[d] = static_cast<int>(std::min(static_cast<double>(kMaxCoord), std::floor((hi[d] - lo[d]) / h))) + 1;
       cells *= g.dims[d];
     }
@@ -175,7 +175,7 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
     for (int q = 0; q < m; ++q) {
       const Vec3& p = x[g.members[q]];
       int cc[3];
-      for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge[d], g.dims[d]);
+      for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge, g.dims[d]);
       const long c = g.hashed ? bucket_of(cell_key(cc[0], cc[1], cc[2]), mask)
                               : (static_cast<long>(cc[2]) * g.dims[1] + cc[1]) * g.dims[0] + cc[0];
       g.cell_of[q] = static_cast<int>(c);
@@ -190,7 +190,7 @@ void NeighborGrid::build(const std::vector<Vec3>& x, const std::vector<double>& 
       for (int k = 0; k < m; ++k) {
         const Vec3& p = x[g.cell_items[k]];
         int cc[3];
-        for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge[d], g.dims[d]);
+        for (int d = 0; d < 3; ++d) cc[d] = cell_coord(p[d], lo[d], g.edge, g.dims[d]);
         g.item_cell[k] = cell_key(cc[0], cc[1], cc[2]);
       }
     }

@@ -50,7 +50,7 @@ class NeighborGrid {
     double rmax = 0;
     bool hashed = false;  // cells in a hash table (sparse box) rather than a dense array
     int dims[3] = {1, 1, 1};
-    double edge[3] = {1, 1, 1};
+    double edge = 1;  // m, the cells' edge, 2 rmax + skin (the same along every axis)
     std::vector<int> members, cell_start, cell_items, cell_of, fill;  // cell_start: per cell or bucket
     std::vector<std::uint64_t> item_cell;  // hashed: each item's cell key (a bucket holds several cells)
   };

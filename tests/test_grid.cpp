@@ -68,3 +68,49 @@ TEST_CASE("Neighbour grid equals brute force with size classes: a fine band in a
     CHECK(again == ref);
   }
 }
+
+TEST_CASE("The grid's clearance holds against brute force: a sphere called free has no surface within 4 skins",
+          "[grid]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  // a packed band-and-coarse block, and 80 spheres of both sizes flung across a box 30 times its size
+  std::vector<sim::Vec3> x;
+  std::vector<double> r;
+  for (int i = 0; i < 2000; ++i) {
+    const sim::Vec3 p(0.012 * u(rng), 0.006 * u(rng), 0.006 * u(rng));
+    x.push_back(p);
+    r.push_back(p.x() > 0.004 && p.x() < 0.008 ? 0.22e-3 : 0.5e-3);
+  }
+  for (int i = 0; i < 80; ++i) {
+    x.emplace_back(0.36 * u(rng) - 0.18, 0.18 * u(rng) - 0.09, 0.18 * u(rng) - 0.09);
+    r.push_back(i % 2 ? 0.22e-3 : 0.5e-3);
+    if (i % 8 == 0) {  // a close neighbour 0.2-1.2 mm off: some within 4 skins, some listed
+      x.push_back(x.back() + sim::Vec3(0.6e-3 + 1e-3 * u(rng), 0, 0));
+      r.push_back(0.22e-3);
+    }
+  }
+  const double skin = 0.1e-3, clear = sim::NeighborGrid::kClearSkins * skin;
+  sim::NeighborGrid g;
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<double> clearance;
+  g.build(x, r, skin, pairs, &clearance);
+  const int n = static_cast<int>(x.size());
+  REQUIRE(clearance.size() == x.size());
+  int free = 0, wrong = 0, missed = 0;
+  for (int i = 0; i < n; ++i) {
+    double nearest = 1e300;  // the smallest surface gap to any other sphere
+    for (int j = 0; j < n; ++j)
+      if (j != i) nearest = std::min(nearest, (x[j] - x[i]).norm() - r[i] - r[j]);
+    if (clearance[i] == clear) {
+      ++free;
+      wrong += nearest < clear;  // called free with a surface nearer than 4 skins
+    } else {
+      CHECK(clearance[i] == skin);
+      missed += nearest >= clear + 1e-12;  // free by brute force, but not called so
+    }
+  }
+  INFO(free << " of " << n << " called free; " << wrong << " wrongly, " << missed << " free ones missed");
+  CHECK(free > 40);
+  CHECK(wrong == 0);
+  CHECK(missed == 0);
+}
