@@ -153,7 +153,7 @@ Curve apply_transform(const EffectInfo& e, const std::vector<double>& v, const C
     }
   } else if (e.name == "sensor_lowpass") {
     const double tau = v.at(0);
-    if (tau > 0 && t.rig_speed > 0) {
+    if (tau > 0 && t.rig_speed > 0 && t.tester_load_cell) {
       // Exact for a force linear in time over each step (first-order lag; t = x / v_rig).
       double y = c.force[0];
       for (size_t k = 1; k < n; ++k) {

@@ -56,6 +56,9 @@ struct TestContext {
   double rig_speed = 0;       // m/s, the measured test's loading speed (time = displacement / speed)
   double reference_speed = 0; // m/s, the rate the base model's parameters stand for
   double size_exponent = 2;   // n of F ~ D^n as the model scales (stem/lab_registry.hpp)
+  // The force is read by the tester's load cell (sensor_lowpass applies); false for the cutting
+  // bench, whose sensor the bench model simulates itself.
+  bool tester_load_cell = true;
 };
 
 struct Curve {

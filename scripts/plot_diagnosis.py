@@ -32,7 +32,7 @@ def curves_plot(out, measured):
         x.append(num(r["displacement_mm"]))
         f.append(num(r["force_N"]))
     specimens = rows_of(os.path.join(measured, "specimens.csv"))
-    tests = sorted(curves)
+    tests = sorted(curves, key=lambda t: (t == "cutting", t))  # the lab tests, then the bench
     fig, axes = plt.subplots(1, len(tests), figsize=(4.2 * len(tests), 3.6), dpi=110, squeeze=False)
     for ax, test in zip(axes[0], tests):
         for s in (s for s in specimens if s["test"] == test):

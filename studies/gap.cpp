@@ -3,6 +3,7 @@
 // what they simulate); then where the gap lies (calibration/gap_map.hpp: gap_map.csv, .md, .png)
 // and, when the file names an effect library, which effect explains it and how far the gap
 // shrinks (calibration/diagnosis.hpp: effects.csv, diagnosis.md, effect_curves.png).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -28,16 +29,17 @@ int gap_diagnosis(const GapArgs& a) {
   if (a.measured.empty()) throw sim::UserError("stemcut gap: --measured DIR is required (docs/gap.md, \"Measured data\")");
   std::vector<std::string> known;
   for (const auto& t : stem::lab_tests()) known.push_back(t.name);
-  known.push_back("cutting");
+  known.push_back(kCuttingTest);
   const calibration::MeasuredData measured = calibration::read_measured_data(a.measured, known);
   std::vector<std::string> names, skipped;
   for (const auto& [test, rows] : measured.tests)
-    if (test != "cutting") names.push_back(test);
-  if (measured.tests.count("cutting")) skipped.push_back("cutting (the cutting bench is not compared yet)");
+    if (test != kCuttingTest || !c.cutting.empty()) names.push_back(test);
+  if (measured.tests.count(kCuttingTest) && c.cutting.empty())
+    skipped.push_back("cutting (the gap file names no cutting scenario: gap.cutting, docs/gap.md)");
   const std::vector<std::string> labels = labels_of(names);
-  if (labels.empty()) throw sim::UserError(a.measured + "/specimens.csv: no lab test to compare (" + known.front() + ", ...)");
+  if (labels.empty()) throw sim::UserError(a.measured + "/specimens.csv: no test to compare (" + known.front() + ", ...)");
   for (const auto& l : labels)
-    if (!fs::exists(c.scenarios + "/" + l + ".toml"))
+    if (l != kCuttingTest && !fs::exists(c.scenarios + "/" + l + ".toml"))
       throw sim::UserError(a.batch.file + ": gap.scenarios: " + c.scenarios + "/" + l + ".toml: no such file");
   const std::string out = a.batch.out.empty() ? "out/gap" : a.batch.out;
   const std::string cache = a.cache.empty() ? "out/gap_cache" : a.cache;
@@ -62,7 +64,8 @@ int gap_diagnosis(const GapArgs& a) {
   for (const char* stale : {"gap_map.csv", "gap_map.md", "gap_map.png", "effects.csv", "diagnosis.md", "effect_curves.csv",
                             "effect_curves.png", "effects.png"})
     fs::remove(fs::path(out) / stale);
-  const std::string header = "Base model: " + c.params + " (scenarios " + c.scenarios + "), simulated in " +
+  const bool cut = std::find(labels.begin(), labels.end(), kCuttingTest) != labels.end();
+  const std::string header = "Base model: " + c.params + " (" + scenarios_description(c, cut) + "), simulated in " +
                              sims.front().dir + ". Measured: " + measured.dir + ". The simulator's own spread: " +
                              spread_description(c) + ".";
   const std::string map_md = write_gap_map(out, rows, header, skipped);

@@ -85,15 +85,22 @@ Signal case_signal(const std::vector<std::map<std::string, calibration::Curve>>&
 int gap_selftest(const GapSelftestArgs& a) {
   const GapConfig c = read_gap_config(a.batch.file);
   if (c.effects.empty()) throw sim::UserError(a.batch.file + ": effects.try: the self-test needs an effect library");
-  std::vector<std::string> names;
-  for (const auto& t : stem::lab_tests())
-    if (fs::exists(c.scenarios + "/" + t.label + ".toml")) names.push_back(t.name);
+  const std::vector<std::string> names = available_tests(c);
   const std::vector<std::string> labels = labels_of(names);
   if (labels.empty()) throw sim::UserError(a.batch.file + ": gap.scenarios: " + c.scenarios + ": no lab scenario");
   std::map<std::string, double> diameter;
   for (const auto& t : stem::lab_tests())
     if (std::find(names.begin(), names.end(), t.name) != names.end())
       diameter[t.name] = nominal_diameter(c.scenarios + "/" + t.label + ".toml", t.dogbone);
+  if (!c.cutting.empty()) {
+    diameter[kCuttingTest] = nominal_diameter(c.cutting, false);
+    for (const auto& kv : c.cutting_set)  // a diameter laid over the scenario is the one cut
+      if (kv.rfind("stem.diameter=", 0) == 0) {
+        std::string v = kv.substr(kv.find('=') + 1);
+        if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+        diameter[kCuttingTest] = sim::parse_quantity(v, sim::Dim::length);
+      }
+  }
   const std::string out = a.batch.out.empty() ? "out/gap_selftest" : a.batch.out;
   const std::string cache = a.cache.empty() ? "out/gap_cache" : a.cache;
 
@@ -224,8 +231,8 @@ int gap_selftest(const GapSelftestArgs& a) {
     std::fflush(stdout);
   }
   std::ostringstream md;
-  md << "# stemcut gap selftest\n\n" << a.cases << " case(s), seed " << a.seed << ", base " << c.params << " (scenarios "
-     << c.scenarios << "); " << c.specimens << " specimens per test, specimen scatter " << sim::fmt("%.0f", 100 * c.specimen_cv)
+  md << "# stemcut gap selftest\n\n" << a.cases << " case(s), seed " << a.seed << ", base " << c.params << " ("
+     << scenarios_description(c, !c.cutting.empty()) << "); " << c.specimens << " specimens per test, specimen scatter " << sim::fmt("%.0f", 100 * c.specimen_cv)
      << " % (force) and " << sim::fmt("%.0f", 100 * c.displacement_cv) << " % (displacement), force noise "
      << sim::fmt("%.1f", 100 * c.noise) << " % of the peak. The simulator's own spread: " << spread_description(c)
      << ". Each case's true stem: " << truth_description(c) << ".\n\n";

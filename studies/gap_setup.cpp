@@ -17,6 +17,8 @@
 #include "calibration/simulator_spread.hpp"
 #include "stem/lab_registry.hpp"
 #include "stem/lab_test.hpp"
+#include "machine/cutting_run.hpp"
+#include "scenario/lab_scenario.hpp"
 
 namespace studies {
 
@@ -44,12 +46,21 @@ std::string file_text(const std::string& path) {
 // source a validation runs and of the compiler, cmake/fingerprint.cmake), the parameter set's
 // values (not its comments) and the text of each lab scenario it runs, so that a changed
 // simulator or scenario is simulated again, and a change to the diagnosis alone is not.
-std::string sim_key(const toml::table& params, const std::string& scenarios, const std::vector<std::string>& labels) {
+// With the cutting bench among the labels, its scenario's text and --set strings count too (a
+// simulation without it keeps the key it had).
+std::string sim_key(const toml::table& params, const GapConfig& c, const std::vector<std::string>& labels) {
   static const std::uint64_t exe = fnv1a(STEMCUT_PHYSICS_FINGERPRINT);
   std::ostringstream canon;
   canon << params;
   std::uint64_t h = fnv1a(canon.str(), exe);
-  for (const auto& l : labels) h = fnv1a(file_text(scenarios + "/" + l + ".toml"), h);
+  for (const auto& l : labels) {
+    if (l != kCuttingTest) {
+      h = fnv1a(file_text(c.scenarios + "/" + l + ".toml"), h);
+      continue;
+    }
+    h = fnv1a(file_text(c.cutting), h);
+    for (const auto& kv : c.cutting_set) h = fnv1a(kv + "\n", h);
+  }
   char b[24];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
   return b;
@@ -90,7 +101,7 @@ GapSimulation make_simulation(const GapConfig& c, const std::string& cache, cons
   s.id = id;
   s.effect = effect;
   s.values = values;
-  s.dir = cache + "/sim_" + sim_key(p, c.scenarios, labels);
+  s.dir = cache + "/sim_" + sim_key(p, c, labels);
   s.params = s.dir + "/parameters.toml";
   fs::create_directories(s.dir);
   if (!fs::exists(s.params)) {
@@ -153,6 +164,18 @@ GapConfig read_gap_config(const std::string& file) {
   c.params = rel(r.string("gap.base_parameters", std::nullopt));
   c.scenarios = rel(r.string("gap.scenarios", std::string(".")));
   c.reference = rel(r.string("gap.reference", std::string("reference/table7_physical_tests.csv")));
+  if (r.has("gap.cutting")) {
+    c.cutting = rel(r.string("gap.cutting", std::nullopt));
+    if (!fs::is_regular_file(c.cutting)) r.fail("gap.cutting", c.cutting, "no such cutting scenario");
+    if (r.has("gap.cutting_set"))
+      for (const auto& kv : r.string_list("gap.cutting_set")) {
+        if (kv.find('=') == std::string::npos || kv.front() == '=')
+          r.fail("gap.cutting_set", kv, "each entry KEY=VALUE, as `stemcut run --set` takes it");
+        c.cutting_set.push_back(kv);
+      }
+  } else if (r.has("gap.cutting_set")) {
+    r.fail("gap.cutting_set", "(set)", "gap.cutting_set without gap.cutting: name the cutting scenario it is laid over");
+  }
   c.threads = r.integer("gap.threads_per_run", 1, 1, 256);
   c.features.linear_lo = r.number("features.linear_low", 0.2, scenario::Range::unit_interval());
   c.features.linear_hi = r.number("features.linear_high", 0.6, scenario::Range::unit_interval());
@@ -175,6 +198,9 @@ GapConfig read_gap_config(const std::string& file) {
     const std::string key = std::string("rig.speed.") + t.name;
     c.rig_speed[t.name] = r.quantity(key, sim::Dim::velocity, 15e-3 / 60, scenario::Range::positive());
   }
+  // The bench's feed (Cao et al. 2024, "Cutting test": 0.6 m/s), what the rate effect scales a cut by.
+  c.rig_speed[kCuttingTest] = r.quantity(std::string("rig.speed.") + kCuttingTest, sim::Dim::velocity, 0.6,
+                                         scenario::Range::positive());
   c.reference_speed = r.quantity("rig.reference_speed", sim::Dim::velocity, 15e-3 / 60, scenario::Range::positive());
   c.specimens = r.integer("selftest.specimens", 10, 3, 1000);
   c.specimen_cv = r.number("selftest.specimen_cv", 0.08, {0, 0.5, false, false});
@@ -188,7 +214,23 @@ GapConfig read_gap_config(const std::string& file) {
   if (!(c.features.linear_lo < c.features.linear_hi))
     throw sim::UserError(file + ": features.linear_low must be below features.linear_high");
   if (!fs::exists(c.params)) throw sim::UserError(file + ": gap.base_parameters: " + c.params + ": no such file");
+  if (!c.cutting.empty()) check_cutting_scenario(c);
   return c;
+}
+
+void check_cutting_scenario(const GapConfig& c) {
+  // Read as its runs will read it (the base's parameters laid over, then the --set strings), so a
+  // wrong key or value is one error now, before anything is simulated, not a failed child later.
+  scenario::ScenarioReader cut(c.cutting);
+  cut.overlay_parameters(c.params);
+  for (const auto& kv : c.cutting_set) cut.set(kv);
+  if (!cut.has("run.test") || cut.string("run.test", std::nullopt) != kCuttingTest)
+    throw sim::UserError(c.file + ": gap.cutting: " + c.cutting + ": not a cutting scenario (run.test = \"cutting\")");
+  machine::CuttingSetup setup = scenario::read_cutting_setup(cut);
+  cut.string("run.name", std::string("run"));
+  cut.quantity("reference.peak_force", sim::Dim::force, 0.0, scenario::Range::non_negative());
+  cut.check_all_used();
+  machine::check_cutting_setup(setup);
 }
 
 std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,
@@ -287,12 +329,11 @@ std::map<std::string, calibration::SimulatedTest> simulated_tests(
   const calibration::FeatureMean mean = own ? calibration::simulator_mean(draws, c.features) : calibration::FeatureMean{};
   std::map<std::string, calibration::SimulatedTest> out;
   for (const auto& [test, curve] : base) {
-    const stem::LabTestInfo* info = stem::find_lab_test(test);
     calibration::SimulatedTest s;
     s.displacement = curve.displacement;
     s.force = curve.force;
-    s.diameter_exponent = info->size_exponent;
-    s.exponent_source = std::string("simulated exponent: ") + info->size_exponent_why;
+    s.diameter_exponent = size_exponent(test);
+    s.exponent_source = "simulated exponent: " + size_exponent_why(test);
     s.peak_cv = NAN;  // the nominal specimen only, unless the draws are the model's own specimens
     if (own) {
       std::vector<calibration::Curve> specimens;
@@ -345,16 +386,42 @@ std::string truth_description(const GapConfig& c) {
 bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims, const std::vector<std::string>& labels,
                      int jobs, const std::string& job_list, const std::string& command) {
   std::vector<calibration::Job> todo;
+  std::vector<std::string> lab_labels;
+  bool cut = false;
+  for (const auto& l : labels) {
+    if (l == kCuttingTest)
+      cut = true;
+    else
+      lab_labels.push_back(l);
+  }
   std::map<std::string, const GapSimulation*> by_dir;
   for (const auto& s : sims) {
     if (by_dir.count(s.dir)) continue;  // the same parameters twice: simulated once
     by_dir[s.dir] = &s;
-    calibration::Job job = validation_job(s.id, s.dir, s.params, c.scenarios, c.reference, c.threads, false);
-    job.argv.push_back("--only");
-    for (const auto& l : labels) job.argv.push_back(l);
-    todo.push_back(job);
+    if (!lab_labels.empty()) {
+      calibration::Job job = validation_job(s.id, s.dir, s.params, c.scenarios, c.reference, c.threads, false);
+      job.argv.push_back("--only");
+      for (const auto& l : lab_labels) job.argv.push_back(l);
+      todo.push_back(job);
+    }
+    if (cut) {  // the cut in a folder of its own (its job.log apart from the validation's)
+      calibration::Job job{s.id + " cutting", s.dir + "/" + kCuttingTest,
+                           {self_exe(), "run", c.cutting, "--parameters", s.params, "--out", s.dir + "/" + kCuttingTest,
+                            "--threads", std::to_string(c.threads)}};
+      for (const auto& kv : c.cutting_set) {
+        job.argv.push_back("--set");
+        job.argv.push_back(kv);
+      }
+      fs::create_directories(job.dir);
+      todo.push_back(job);
+    }
   }
   auto done = [&](const calibration::Job& j) {
+    if (fs::path(j.dir).filename() == kCuttingTest) {  // the same parameters (the folder's key), run to its end
+      const auto v = read_summary_csv(j.dir);
+      const auto st = v.find("status");
+      return st != v.end() && st->second == "complete";
+    }
     if (!validation_done(j.dir, j.dir + "/parameters.toml")) return false;
     const auto v = read_validation(j.dir);
     for (const auto& t : stem::lab_tests())
@@ -362,13 +429,14 @@ bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims,
         if (l == t.label && !v.count(t.name)) return false;
     return true;
   };
-  const auto outcome = execute_jobs(todo, done, jobs, job_list, "simulations", "validations", command);
+  const auto outcome = execute_jobs(todo, done, jobs, job_list, "simulations", cut ? "runs (validations and cuts)" : "validations", command);
   if (!outcome) return false;
   for (size_t k = 0; k < outcome->size(); ++k) {
     const auto& o = (*outcome)[k];
     if (o.exit_code != 0)
       throw sim::UserError("simulation " + o.id + " failed: see " + todo[k].dir + "/job.log");
-    if (!o.resumed) stamp_validation(todo[k].dir, todo[k].dir + "/parameters.toml");
+    if (!o.resumed && fs::path(todo[k].dir).filename() != kCuttingTest)
+      stamp_validation(todo[k].dir, todo[k].dir + "/parameters.toml");
   }
   return true;
 }
@@ -386,7 +454,34 @@ std::map<std::string, calibration::Curve> read_simulated_curves(const std::strin
     cu.force = read_curve_column(c, sim::curve_column(cols, "force"));
     out[test] = std::move(cu);
   }
+  if (const std::string cut = dir + "/" + kCuttingTest; fs::exists(cut + "/curve.csv")) out[kCuttingTest] = cutting_curve(cut);
   return out;
+}
+
+calibration::Curve cutting_curve(const std::string& run_dir) {
+  const auto summary = read_summary_csv(run_dir);
+  const auto st = summary.find("status");
+  if (st == summary.end() || st->second != "complete")
+    throw sim::UserError(run_dir + "/summary.csv: the cut did not run to its end (see " + run_dir + "/job.log)");
+  const auto fc = summary.find("first_contact_time");
+  const double t0 = fc == summary.end() || fc->second.empty() ? NAN : std::stod(fc->second);
+  if (!std::isfinite(t0))
+    throw sim::UserError(run_dir + "/summary.csv: first_contact_time: none (the blade never touched the stem)");
+  const calibration::CsvTable t = calibration::read_csv_table(run_dir + "/curve.csv");
+  const auto& cols = machine::cutting_curve_columns();
+  const std::vector<double> time = read_curve_column(t, sim::curve_column(cols, "time"));
+  const std::vector<double> travel = read_curve_column(t, sim::curve_column(cols, "travel"));
+  const std::vector<double> sensor = read_curve_column(t, sim::curve_column(cols, "sensor_force"));
+  // From the last record before first contact (the sensor at rest), the travel counted from there:
+  // a measured cut's F-x starts where the blade meets the stem.
+  size_t k0 = 0;
+  while (k0 + 1 < time.size() && time[k0 + 1] <= t0) ++k0;
+  calibration::Curve cu;
+  for (size_t k = k0; k < time.size(); ++k) {
+    cu.displacement.push_back(travel[k] - travel[k0]);
+    cu.force.push_back(sensor[k]);
+  }
+  return cu;
 }
 
 calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vector<GapSimulation>& sims,
@@ -446,13 +541,47 @@ std::vector<std::string> labels_of(const std::vector<std::string>& names) {
   std::vector<std::string> labels;
   for (const auto& t : stem::lab_tests())
     if (std::find(names.begin(), names.end(), t.name) != names.end()) labels.push_back(t.label);
+  if (std::find(names.begin(), names.end(), kCuttingTest) != names.end()) labels.push_back(kCuttingTest);
   return labels;
+}
+
+std::vector<std::string> available_tests(const GapConfig& c) {
+  std::vector<std::string> names;
+  for (const auto& t : stem::lab_tests())
+    if (fs::exists(c.scenarios + "/" + t.label + ".toml")) names.push_back(t.name);
+  if (!c.cutting.empty()) names.push_back(kCuttingTest);
+  return names;
+}
+
+std::string scenarios_description(const GapConfig& c, bool with_cut) {
+  std::string s = "scenarios " + c.scenarios;
+  if (!with_cut || c.cutting.empty()) return s;
+  s += "; the cut: " + c.cutting;
+  for (const auto& kv : c.cutting_set) s += " --set " + kv;
+  return s;
+}
+
+double size_exponent(const std::string& test) {
+  if (test == kCuttingTest) return kCuttingSizeExponent;
+  const stem::LabTestInfo* info = stem::find_lab_test(test);
+  if (!info) throw std::logic_error("size_exponent: unknown test " + test);
+  return info->size_exponent;
+}
+
+std::string size_exponent_why(const std::string& test) {
+  if (test == kCuttingTest) return kCuttingSizeExponentWhy;
+  const stem::LabTestInfo* info = stem::find_lab_test(test);
+  if (!info) throw std::logic_error("size_exponent_why: unknown test " + test);
+  return info->size_exponent_why;
 }
 
 std::map<std::string, calibration::TestContext> test_contexts(const GapConfig& c) {
   std::map<std::string, calibration::TestContext> out;
   for (const auto& t : stem::lab_tests())
-    out[t.name] = {c.rig_speed.at(t.name), c.reference_speed, t.size_exponent};
+    out[t.name] = {c.rig_speed.at(t.name), c.reference_speed, t.size_exponent, true};
+  // The bench's sensor is part of the simulated bench (machine/, a spring-damper between drive
+  // and carriage): the tester's load-cell lag is not laid over it again.
+  out[kCuttingTest] = {c.rig_speed.at(kCuttingTest), c.reference_speed, kCuttingSizeExponent, false};
   return out;
 }
 

@@ -20,6 +20,12 @@ struct GapConfig {
   std::string params;       // the base parameter set
   std::string scenarios;    // the folder of the four lab scenarios
   std::string reference;    // what the validation child reads
+  // gap.cutting: a cutting scenario (`stemcut run` FILE), with gap.cutting_set's KEY=VALUE
+  // strings laid over it as --set: the cutting bench as a fifth test, its sensor's force
+  // against the carriage's travel from first contact (docs/gap.md, "The cutting bench as a
+  // test"). Empty: measured cutting rows are listed as not compared.
+  std::string cutting;
+  std::vector<std::string> cutting_set;
   int threads = 1;
   calibration::CurveFeatureSettings features;
   std::vector<const calibration::EffectInfo*> effects;  // [effects] try (empty: only the gap map)
@@ -42,6 +48,9 @@ struct GapConfig {
   int draws = 0;
 };
 GapConfig read_gap_config(const std::string& file);
+// gap.cutting read as its runs read it (the base's parameters and the --set strings laid over):
+// throws the first wrong key or value.
+void check_cutting_scenario(const GapConfig& c);
 
 // One simulation: a parameter set (as TOML text) on the lab tests, in cache/sim_<key>.
 struct GapSimulation {
@@ -96,8 +105,11 @@ std::string truth_description(const GapConfig& c);
 bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims, const std::vector<std::string>& labels, int jobs,
                      const std::string& job_list, const std::string& command);
 
-// The nominal curves of a finished simulation, by test name.
+// The nominal curves of a finished simulation, by test name (the cut's, where it has one).
 std::map<std::string, calibration::Curve> read_simulated_curves(const std::string& dir);
+// A finished cut's sensor force against the carriage's travel from first contact (the record
+// before it, at rest, first). Throws when the run did not finish or never touched the stem.
+calibration::Curve cutting_curve(const std::string& run_dir);
 
 // The diagnosis's input from finished simulations (sims.front() the base); observations left empty.
 calibration::DiagnosisInput diagnosis_input(const GapConfig& c, const std::vector<GapSimulation>& sims,
@@ -113,8 +125,24 @@ std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, c
                                                            int jobs, const std::string& job_list, const std::string& command,
                                                            const std::string& tag);
 
-// The lab tests' labels (scenario file names) of the tests in `names`, in the registry's order.
+// The cutting bench's test name and label ("cutting" both: its runs' folder sim_<key>/cutting).
+inline constexpr const char* kCuttingTest = "cutting";
+// The peak's F ~ D^n of a cut as the diameter effect scales it, and why.
+inline constexpr double kCuttingSizeExponent = 2;
+inline constexpr const char* kCuttingSizeExponentWhy =
+    "similarity: the lattice scaled whole, the cut parts its section (stress x section ~ D^2); not simulated";
+
+// The labels (scenario file names) of the tests in `names`, the lab tests in the registry's
+// order, then the cutting bench's ("cutting") when it is among them.
 std::vector<std::string> labels_of(const std::vector<std::string>& names);
+// The tests a gap file can compare: the lab tests whose scenario is in gap.scenarios, and the
+// cutting bench when gap.cutting names one.
+std::vector<std::string> available_tests(const GapConfig& c);
+// "scenarios DIR" and, with_cut, "; the cut: FILE --set KEY=VALUE ..." (for the reports).
+std::string scenarios_description(const GapConfig& c, bool with_cut);
+// A test's size exponent (the registry's, or the cut's), and its reason.
+double size_exponent(const std::string& test);
+std::string size_exponent_why(const std::string& test);
 
 // Each test's context (its rig speed, the reference speed, its size exponent).
 std::map<std::string, calibration::TestContext> test_contexts(const GapConfig& c);

@@ -114,6 +114,29 @@ add_test(NAME cli.gap_selftest_reduced_scatter
 # draw) must be answered none against the model's mean.
 set_tests_properties(cli.gap_selftest_reduced_scatter PROPERTIES
   PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*right effect first: 2 of 2")
+# The cutting bench as a fifth test of the diagnosis (gap.cutting): the reduced cut beside the
+# reduced lab tests, run twice (the second finds the cuts and validations in the cache), the map
+# and the report read back.
+set(GAP_CUT ${PROJECT_BINARY_DIR}/test_out/gap_cutting)
+add_test(NAME cli.gap_cutting_reduced
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_runs_twice.sh ${PROJECT_BINARY_DIR}/stemcut scenarios/tests/gap_cutting_reduced.toml ${GAP_CUT}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_cutting_reduced PROPERTIES FIXTURES_SETUP gap_cutting
+  PASS_REGULAR_EXPRESSION "5 test\\(s\\) \\(bending, compression, tension, shear, cutting\\).*base cutting done.*answer: .*base cutting already done \\(resumed\\).*answer: ")
+add_test(NAME output.gap_cutting_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_cutting.py ${GAP_CUT})
+set_tests_properties(output.gap_cutting_reads_back PROPERTIES FIXTURES_REQUIRED gap_cutting)
+foreach(bad IN ITEMS "missing|gap.cutting' = .*cuting.toml: no such cutting scenario"
+                     "bad_set|gap.cutting_set' = stem.band_rings 6: each entry KEY=VALUE"
+                     "unknown_key|key 'stem.band_ringz' = 6: unknown key")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 re)
+  add_test(NAME cli.gap_cutting_${name}_is_one_clear_error
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${re}"
+            ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_cutting_${name}.toml --measured scenarios/measured/cao2024
+            --out ${PROJECT_BINARY_DIR}/test_out/gap_cutting_${name} --cache ${PROJECT_BINARY_DIR}/test_out/gap_cutting_${name}/cache
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 add_test(NAME cli.gap_unknown_effect_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024

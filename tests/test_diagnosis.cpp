@@ -109,6 +109,22 @@ TEST_CASE("diameter and rate: the scale laws", "[diagnosis]") {
   REQUIRE(curve_feature_values(r, {}).at("peak") == Approx(100 * 0.92).epsilon(1e-12));
 }
 
+TEST_CASE("the cutting bench: the tester's load-cell lag is not laid over its simulated sensor; the rate is", "[diagnosis]") {
+  // A cut (docs/gap.md, "The cutting bench as a test"): 10 ms to a 90 N peak at the bench's 0.6 m/s
+  // feed, 3.4 decades above the 15 mm/min the base set stands for.
+  const TestContext cut{0.6, 15e-3 / 60, 2, false};
+  const Curve c = brittle(90 / 6e-3, 90);
+  const Curve lag = apply_transform(require_effect("sensor_lowpass", "test"), {0.01}, c, cut);
+  REQUIRE(lag.force == c.force);
+  REQUIRE(lag.displacement == c.displacement);
+  TestContext tester = cut;
+  tester.tester_load_cell = true;  // the same curve read by a tester's load cell with tau = 10 ms: lower
+  REQUIRE(curve_feature_values(apply_transform(require_effect("sensor_lowpass", "test"), {0.01}, c, tester), {}).at("peak") <
+          0.8 * 90);
+  const Curve r = apply_transform(require_effect("rate", "test"), {0.05}, c, cut);
+  REQUIRE(curve_feature_values(r, {}).at("peak") == Approx(90 * (1 + 0.05 * std::log10(0.6 / (15e-3 / 60)))).epsilon(1e-12));
+}
+
 TEST_CASE("seating toe: the displacement at peak grows by delta0 / 1.05, the peak not at all", "[diagnosis]") {
   const Curve c = brittle(100e3, 100);
   const Curve t = apply_transform(require_effect("seating_toe", "test"), {0.2e-3}, c, ctx);
