@@ -125,6 +125,14 @@ set_tests_properties(cli.gap_cutting_reduced PROPERTIES FIXTURES_SETUP gap_cutti
   PASS_REGULAR_EXPRESSION "5 test\\(s\\) \\(bending, compression, tension, shear, cutting\\).*base cutting done.*answer: .*base cutting already done \\(resumed\\).*answer: ")
 add_test(NAME output.gap_cutting_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_cutting.py ${GAP_CUT})
 set_tests_properties(output.gap_cutting_reads_back PROPERTIES FIXTURES_REQUIRED gap_cutting)
+# The self-test with the cut among its tests: the no-effect case and a tester's lag (which the
+# cut does not show) answered right, the base and its level shared with the run above.
+add_test(NAME cli.gap_selftest_cutting_reduced
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut gap selftest scenarios/tests/gap_cutting_reduced.toml --cases 2 --seed 1
+          --out ${GAP_CUT}/selftest --cache ${GAP_CUT}/cache
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_selftest_cutting_reduced PROPERTIES FIXTURES_REQUIRED gap_cutting
+  PASS_REGULAR_EXPRESSION "case 1: truth none -> answer none \\(right\\).*case 2: truth sensor_lowpass .*answer sensor_lowpass \\(right\\).*the cut: scenarios/tests/reduced/cutting.toml")
 foreach(bad IN ITEMS "missing|gap.cutting' = .*cuting.toml: no such cutting scenario"
                      "bad_set|gap.cutting_set' = stem.band_rings 6: each entry KEY=VALUE"
                      "unknown_key|key 'stem.band_ringz' = 6: unknown key")
