@@ -173,16 +173,24 @@ BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const Bon
   b.band = carry_to_lattice_moduli(given, xylem_only(mat), lattice, first - 1e-9 * h, last + 1e-9 * h,
                                    sim::kPi * R * R);
   // the balance of the affine strain energy under an axial strain, joined against uniform:
-  // sum_coarse + sum_band + f sum_interface = sum_uniform. (Both k_n and k_s of the joins take f:
+  // sum_coarse + sum_band + f sum_interface = sum_uniform, of the xylem alone as the band's own
+  // transfer above: the join is a property of the two lattices, and each join bond then takes its
+  // spheres' tissue factors as every other bond does. (Balanced on the tissues, a bark much softer
+  // than the wood made f negative: the band's polar rings put the phloem's inner edge up to half a
+  // band pitch further out than the coarse ring does, so the band's section held more wood than the
+  // one it replaced and the joins would have had to be negative springs; a 0.05 x phloem could not
+  // be cut at all. With the tissues' factors at 1, as in every parameter set shipped, f is the same
+  // number either way.) (Both k_n and k_s of the joins take f:
   // a second factor to balance the LT shear as well comes out negative, the joins' oblique bonds
   // carrying shear through k_n alone; the joined stem then stores more shear energy than the
   // uniform one, stated by shear_energy_ratio.)
   sim::Simulation s_joined, s_uniform;
   const double area = sim::kPi * R * R;
-  build_specimen(s_joined, joined, area * geo.length, area, mat, given, &b);
+  const MaterialSpec wood = xylem_only(mat);
+  build_specimen(s_joined, joined, area * geo.length, area, wood, given, &b);
   CylinderSpec uniform = geo;
   uniform.band = BandSpec{};
-  build_cylinder_specimen(s_uniform, uniform, mat, given);
+  build_cylinder_specimen(s_uniform, uniform, wood, given);
   const Eigen::Matrix3d strains[2] = {unit_strain(0, 0), unit_strain(0, 1)};
   double sum_uniform[2] = {0, 0}, sum_rest[2] = {0, 0}, sum_joins[2] = {0, 0};
   const auto& bm = s_joined.bond_model;
@@ -220,7 +228,7 @@ std::string describe_band(const Packing& p, const BandBonds& b) {
     << "; its affine moduli E_L " << b.band.fine_E_L / 1e9 << ", E_T " << b.band.fine_E_T / 1e9 << ", G_LT "
     << b.band.fine_G_LT / 1e9 << " GPa (the stem's lattice: " << b.band.E_L / 1e9 << ", " << b.band.E_T / 1e9 << ", "
     << b.band.G_LT / 1e9 << "); " << b.interface_bonds << " bonds join it to the stem at x " << b.interface_factor
-    << " of the band's stiffness (the joined stem's affine axial stiffness = the uniform stem's; its LT shear "
+    << " of the band's stiffness (of the xylem alone, the joined stem's affine axial stiffness = the uniform stem's; its LT shear "
     << "stiffness x " << b.shear_energy_ratio << ")"
     << (b.toughness_factor != 1 ? "; its bonds soften to " + sim::fmt("%.4g", b.toughness_factor) +
                                       " x the given softening ratio (the coarse stem's fracture energy: the crack band rule)"

@@ -158,6 +158,33 @@ TEST_CASE("The joined stem keeps the affine energy of the uniform one in axial s
   CHECK(b.interface_factor > 0);
 }
 
+TEST_CASE("A bark far softer than the wood joins the band as the wood does: the same join factor, every bond built", "[band]") {
+  // Balanced on the tissues, a phloem at 0.05 x the xylem's stiffness gave a negative join factor
+  // ("widen the band") and no cut of such a stem could start (the gap diagnosis's phloem level).
+  const stem::CylinderSpec g = banded_stem();
+  const auto setup = reduced_bending();
+  stem::MaterialSpec soft = setup.materials;
+  soft.tissues.phloem.bond.kn = soft.tissues.phloem.bond.ks = 0.05;
+  const stem::BandBonds wood = stem::band_bonds(g, setup.materials, setup.bond);
+  const stem::BandBonds bark = stem::band_bonds(g, soft, setup.bond);
+  CHECK(bark.interface_factor > 0);
+  CHECK(bark.interface_factor == wood.interface_factor);
+  sim::Simulation s;
+  const auto info = stem::build_cylinder_specimen(s, g, soft, setup.bond);
+  INFO(info.band);
+  // the bonds inside the bark, the joins' among them, take its factor: the stiffest of them is
+  // under a tenth of the stiffest other bond
+  double kn_wood = 0, kn_bark = 0;
+  const auto& bm = s.bond_model;
+  for (int k = 0; k < bm.size(); ++k) {
+    const bool bark_ends = s.model.tag[bm.i[k]] == stem::phloem && s.model.tag[bm.j[k]] == stem::phloem;
+    double& top = bark_ends ? kn_bark : kn_wood;
+    top = std::max(top, bm.kn[k]);
+  }
+  CHECK(kn_bark > 0);
+  CHECK(kn_bark < 0.1 * kn_wood);
+}
+
 TEST_CASE("A bending run through a refined band between support and indenter has the uniform stem's slope within 3 %",
           "[.][band][slow]") {
   // the study's bending test (80 mm span, quasi-static), the band at a quarter of the span where
