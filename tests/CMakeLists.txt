@@ -125,6 +125,11 @@ set_tests_properties(cli.gap_cutting_reduced PROPERTIES FIXTURES_SETUP gap_cutti
   PASS_REGULAR_EXPRESSION "5 test\\(s\\) \\(bending, compression, tension, shear, cutting\\).*base cutting done.*answer: .*base cutting already done \\(resumed\\).*answer: ")
 add_test(NAME output.gap_cutting_reads_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_cutting.py ${GAP_CUT})
 set_tests_properties(output.gap_cutting_reads_back PROPERTIES FIXTURES_REQUIRED gap_cutting)
+add_test(NAME cli.gap_cutting_job_list_and_resume
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gap_cut_job_list.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/gap_cutting_job_list
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gap_cutting_job_list_and_resume PROPERTIES
+  PASS_REGULAR_EXPRESSION "4 of 4 runs \\(validations and cuts\\) to do, written to.*base cutting already done \\(resumed\\).*answer: .*the base's cut taken away.*\\] base already done \\(resumed\\).*\\] base cutting done.*answer: ")
 # The self-test with the cut among its tests: the no-effect case and a tester's lag (which the
 # cut does not show) answered right, the base and its level shared with the run above.
 add_test(NAME cli.gap_selftest_cutting_reduced

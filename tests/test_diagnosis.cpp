@@ -109,7 +109,7 @@ TEST_CASE("diameter and rate: the scale laws", "[diagnosis]") {
   REQUIRE(curve_feature_values(r, {}).at("peak") == Approx(100 * 0.92).epsilon(1e-12));
 }
 
-TEST_CASE("the cutting bench: the tester's load-cell lag is not laid over its simulated sensor; the rate is", "[diagnosis]") {
+TEST_CASE("the cutting bench: the tester's load-cell lag is not laid over its simulated sensor, the rate is", "[diagnosis]") {
   // A cut (docs/gap.md, "The cutting bench as a test"): 10 ms to a 90 N peak at the bench's 0.6 m/s
   // feed, 3.4 decades above the 15 mm/min the base set stands for.
   const TestContext cut{0.6, 15e-3 / 60, 2, false};
