@@ -61,7 +61,7 @@ int gap_diagnosis(const GapArgs& a) {
   for (auto it = simulated.begin(); it != simulated.end();) it = measured.tests.count(it->first) ? std::next(it) : simulated.erase(it);
   const auto rows = calibration::gap_map(measured, simulated, c.features);
   fs::create_directories(out);
-  for (const char* stale : {"gap_map.csv", "gap_map.md", "gap_map.png", "effects.csv", "diagnosis.md", "effect_curves.csv",
+  for (const char* stale : {"gap_map.csv", "gap_map.md", "gap_map.png", "effects.csv", "effects_by_test.csv", "diagnosis.md", "effect_curves.csv",
                             "effect_curves.png", "effects.png"})
     fs::remove(fs::path(out) / stale);
   const bool cut = std::find(labels.begin(), labels.end(), kCuttingTest) != labels.end();

@@ -138,6 +138,20 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
           << "," << quoted(f.verdict) << "\n";
     if (!csv) throw sim::UserError(out + "/effects.csv: cannot write");
   }
+  {
+    // Which test each effect mends and which it spoils: its fit's misfit test by test.
+    std::ofstream csv(out + "/effects_by_test.csv");
+    csv << "rank,effect,test,misfit_before,misfit_after,heldout_after\n";
+    auto rows = [&](const calibration::EffectFit& f, const std::string& rank) {
+      for (const auto& [t, v] : f.test_before)
+        csv << rank << "," << f.name << "," << t << "," << num(v) << "," << num(f.test_after.at(t)) << ","
+            << num(f.test_heldout_after.at(t)) << "\n";
+    };
+    int rank = 1;
+    for (const auto& f : d.ranked) rows(f, std::to_string(rank++));
+    for (const auto& f : d.pairs) rows(f, "pair");
+    if (!csv) throw sim::UserError(out + "/effects_by_test.csv: cannot write");
+  }
   // The curves to draw: base, and base plus the answer (or the best effect when there is none).
   const calibration::EffectFit* drawn = chosen ? chosen : d.ranked.empty() ? nullptr : &d.ranked.front();
   std::string level = "base";
@@ -203,6 +217,25 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
     md << "| pair | " << f.name << " | " << parameters_text(f) << " |  | " << num(f.misfit_before) << " | "
        << num(f.misfit_after) << " | " << num(f.heldout_before) << " | " << num(f.heldout_after) << " | "
        << num(f.evidence) << " | " << f.verdict << " |\n";
+  if (!d.ranked.empty() && d.ranked.front().test_before.size() > 1) {
+    // The same fits test by test (effects_by_test.csv): where each effect takes the misfit from.
+    md << "\nBy test, J after each fit (before: ";
+    bool first = true;
+    for (const auto& [t, v] : d.ranked.front().test_before) {
+      md << (first ? "" : "; ") << t << " " << num(v);
+      first = false;
+    }
+    md << "):\n\n| effect |";
+    for (const auto& tv : d.ranked.front().test_before) md << " " << tv.first << " |";
+    md << "\n|---|";
+    for (size_t k = 0; k < d.ranked.front().test_before.size(); ++k) md << "---|";
+    md << "\n";
+    for (const auto& f : d.ranked) {
+      md << "| " << f.name << " |";
+      for (const auto& tv : f.test_before) md << " " << num(f.test_after.at(tv.first)) << " |";
+      md << "\n";
+    }
+  }
   md << "\n## 3. How far it shrinks\n\n";
   auto shrink = [&](const calibration::EffectFit& f) {
     md << "With " << f.name << ": the fitted misfit falls by " << sim::fmt("%.0f", fall_pct(f.misfit_before, f.misfit_after))

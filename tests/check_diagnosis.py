@@ -42,5 +42,12 @@ gap = list(csv.DictReader(open(os.path.join(out, "gap_map.csv"))))
 peaks_sd = {r["test"]: float(r["simulated_sd"]) for r in gap if r["feature"] == "peak" and r["simulated_sd"]}
 assert set(peaks_sd) == {"three_point_bending", "radial_compression", "axial_tension", "shear_fracture"}, peaks_sd
 assert all(0 < sd for sd in peaks_sd.values()), peaks_sd
+# effects_by_test.csv: each fit's misfit test by test adds up to its misfit in effects.csv
+by_test = list(csv.DictReader(open(os.path.join(out, "effects_by_test.csv"))))
+total = {r["effect"]: float(r["misfit_after"]) for r in ranked}
+for effect, j in total.items():
+    parts = [float(r["misfit_after"]) for r in by_test if r["effect"] == effect and r["rank"] != "pair"]
+    assert len(parts) == 4, (effect, parts)
+    assert abs(sum(parts) - j) <= 2e-3 * max(1.0, j), (effect, sum(parts), j)
 print(f"diagnosis read back: answer {answer['effect']}, {len(ranked)} effects ranked, best {ranked[0]['effect']} "
       f"(evidence {ranked[0]['evidence']})")
