@@ -94,6 +94,16 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
   const stem::SpecimenInfo specimen = stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
   if (hooks.on_note && !specimen.band.empty()) hooks.on_note(specimen.band);
+  if (S.rate_sensitivity > 0) {
+    s.bond_model.rate_sensitivity = S.rate_sensitivity;
+    s.bond_model.rate_reference_time = S.rate_reference_time;
+    s.bond_model.rate_max_factor = S.rate_max_factor;
+    s.bonds.load_start.assign(s.bond_model.size(), -1.0);
+    if (hooks.on_note)
+      hooks.on_note("rate of loading: the bonds' tensile and shear strengths x 1 + " + sim::fmt("%g", S.rate_sensitivity) +
+                    " log10(" + sim::fmt("%g", S.rate_reference_time) + " s / t_L), at most x " +
+                    sim::fmt("%g", S.rate_max_factor) + " (t_L: the time since a bond's stress ratio rose past 1/2)");
+  }
   // the clamp: every sphere of the stubble end, riding with the carriage
   sim::Clamp clamp;
   clamp.name = "fixture";

@@ -50,6 +50,12 @@ struct CuttingSetup {
   double cutter_speed = 600;        // rpm at the start (the motor then holds what it can)
   double max_travel = 0;            // m, carriage travel to stop; 0 = diameter + gap + 2 mm
   double travel_after_separation = -1;  // m: stop this far past full separation; < 0: run to max_travel
+  // [rate_of_loading]: the bonds' strengths rise with the loading rate (sim::BondModel::rate_*;
+  // docs/physics.md, "Rate of loading"). A cut runs in the rig's own time, so its bonds' load
+  // times are physical; the lab tests, simulated faster than their rigs, are the reference (g = 1).
+  double rate_sensitivity = 0;      // beta, per decade; 0: off
+  double rate_reference_time = 0;   // s
+  double rate_max_factor = 1;
   double record_interval = 1e-4;    // s
   double snapshot_interval = 5e-4;  // s, of the HDF5 snapshots
 };

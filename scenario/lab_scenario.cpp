@@ -303,6 +303,12 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
   c.travel_after_separation = r.quantity("cutting.travel_after_separation", Dim::length, -1.0);
   if (r.has("cutting.travel_after_separation") && c.travel_after_separation < 0)
     throw sim::UserError(r.path() + ": key 'cutting.travel_after_separation' must be >= 0 (leave it out to run to max_travel)");
+  if (r.has("rate_of_loading.sensitivity")) {
+    // Required together: no silent reference time or cap (docs/physics.md, "Rate of loading").
+    c.rate_sensitivity = r.number("rate_of_loading.sensitivity", 0.0, {0, 1, true, true});
+    c.rate_reference_time = r.quantity("rate_of_loading.reference_time", Dim::time, std::nullopt, Range::positive());
+    c.rate_max_factor = r.number("rate_of_loading.max_factor", std::nullopt, {1, 10, true, true});
+  }
   c.record_interval = r.quantity("cutting.record_interval", Dim::time, c.record_interval, Range::positive());
   c.snapshot_interval = r.quantity("cutting.snapshot_interval", Dim::time, c.snapshot_interval, Range::positive());
   // the fixture's two sides must stay clear of the cut (checked here, before any output exists)

@@ -36,6 +36,9 @@ struct BondKernelArgs {
   double dt;
   double tan_friction;       // BondModel::tan_friction (0: the shear strength ignores compression)
   bool crush_plateau;        // BondModel::crush_plateau (with inv_scmax: cap, do not break)
+  // The rate law (BondModel::rate_*): null when off; else the time at the step's end, s.
+  double* load_start;
+  double time, rate_beta, rate_tref, rate_gmax;
 };
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it

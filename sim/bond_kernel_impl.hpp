@@ -46,6 +46,8 @@ template <class M> inline bool m_lane(const M& a, int l) { return a[l] != 0; }
 
 inline double lane(double a, int) { return a; }
 template <class V> inline double lane(const V& a, int l) { return a[l]; }
+inline void set_lane(double& a, int, double v) { a = v; }
+template <class V> inline void set_lane(V& a, int l, double v) { a[l] = v; }
 
 template <class V> inline V splat(double s) {
   if constexpr (kLanes<V> == 1) {
@@ -219,7 +221,7 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V t_shear = norm(f_t) * inv_area, t_twist = vabs(m_n) * load<V>(a.rb_J, k0);
   const V sigma = s_pull + s_bend;
   const V tau = t_shear + t_twist;
-  const V rs = sigma * load<V>(a.inv_smax, k0);
+  V rs = sigma * load<V>(a.inv_smax, k0);
   V rt = tau * load<V>(a.inv_tmax, k0);
   if (a.tan_friction > 0) {
     // Mohr-Coulomb (docs/physics.md, "Bond friction"): a compressed bond holds more shear,
@@ -227,6 +229,28 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
     // tau / tau_c = rt / (1 + tan phi_b max(0, F_n / A) / tau_max).
     const V push = f_n > splat<V>(0.0) ? f_n * inv_area : splat<V>(0.0);
     rt = rt / (splat<V>(1.0) + (splat<V>(a.tan_friction) * push) * load<V>(a.inv_tmax, k0));
+  }
+  if (a.load_start) {
+    // Rate of loading (docs/physics.md, "Rate of loading"; the duration-of-load effect of wood,
+    // USDA Wood Handbook FPL-GTR-190 ch. 5): the strengths x g = 1 + beta log10(t_ref / t_L),
+    // within [1, g_max], t_L the time since the ratio r rose past 1/2 (a load that falls below
+    // 1/4 is over: the next rise starts a new one). Lane by lane: few bonds are loaded at a time.
+    const V r = rs < rt ? rt : rs;
+    V g = splat<V>(1.0);
+    for (int l = 0; l < W; ++l) {
+      if (!((live >> l) & 1u)) continue;
+      double& t0 = a.load_start[k0 + l];
+      const double rl = lane(r, l);
+      if (rl < 0.25) t0 = -1.0;
+      else if (rl >= 0.5 && t0 < 0) t0 = a.time;
+      if (t0 < 0) continue;
+      const double tl = a.time - t0;
+      double gl = tl > 0 ? 1.0 + a.rate_beta * __builtin_log10(a.rate_tref / tl) : a.rate_gmax;
+      gl = gl < 1.0 ? 1.0 : gl > a.rate_gmax ? a.rate_gmax : gl;
+      set_lane(g, l, gl);
+    }
+    rs = rs / g;
+    rt = rt / g;
   }
   // Brittle: broken once sigma > sigma_max or tau > tau_max. Softening (docs/physics.md, "Bond
   // softening"): with r = max(sigma / sigma_max, tau / tau_max) on the elastic (undamaged)

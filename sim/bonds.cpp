@@ -109,6 +109,7 @@ void BondState::init(const BondModel& m, const ParticleState& s) {
   sigma.assign(nb, 0.f);
   tau.assign(nb, 0.f);
   if (m.softens) damage.assign(nb, 0.0); else damage.clear();
+  if (m.rate_dependent()) load_start.assign(nb, -1.0); else load_start.clear();
 }
 
 int BondState::count_intact() const {

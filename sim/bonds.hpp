@@ -52,6 +52,14 @@ struct BondModel {
   // positive (Mohr-Coulomb; Itasca PFC's linear parallel bond, its friction angle). 0 = none:
   // the shear strength does not depend on the normal stress (Potyondy & Cundall 2004).
   double tan_friction = 0;
+  // Strengths that rise as a load comes on faster (docs/physics.md, "Rate of loading"): a bond's
+  // tensile and shear strengths x g = 1 + beta log10(t_ref / t_L), g within [1, g_max], t_L the
+  // time since its stress ratio max(sigma / sigma_max, tau / tau_max) last rose past 1/2 (and had
+  // not fallen below 1/4 since). beta = 0: off, the brittle laws as they are.
+  double rate_sensitivity = 0;     // beta, per decade of t_L
+  double rate_reference_time = 0;  // t_ref, s: the load time at which the strengths are the calibrated ones
+  double rate_max_factor = 1;      // g_max
+  bool rate_dependent() const { return rate_sensitivity > 0; }
   // A, I, J of bond k, from its disk radius by the expressions add() used for the products below
   // (the same operations in the same order: the same bits), so that they need no arrays of their own.
   double area(int k) const { return kPi * (radius[k] * radius[k]); }  // A = pi R_B^2
@@ -117,6 +125,9 @@ struct BondState {
   // carries (1 - D) x its elastic forces and moments (but the whole of a normal compression:
   // the crack closes). Never decreases. Empty when no bond softens.
   std::vector<double> damage;
+  // When each bond's stress ratio last rose past 1/2, s (-1: below 1/4 since, or never loaded);
+  // empty unless the model's strengths depend on the loading rate.
+  std::vector<double> load_start;
   // Per-step outputs of the bond stage, gathered per particle afterwards.
   BlockedVec3 force_j, torque_i, torque_j;
   std::vector<float> sigma, tau;  // current stresses, Pa (for output)

@@ -1,5 +1,5 @@
 add_executable(stemcut_tests
-  test_main.cpp test_hertz.cpp test_tangential.cpp test_rolling_resistance.cpp test_bond.cpp test_bond_softening.cpp test_csv.cpp test_result_files.cpp test_beam.cpp
+  test_main.cpp test_hertz.cpp test_tangential.cpp test_rolling_resistance.cpp test_bond.cpp test_bond_softening.cpp test_bond_rate.cpp test_csv.cpp test_result_files.cpp test_beam.cpp
   test_energy.cpp test_grid.cpp test_rebuild_clearance.cpp test_mesh.cpp test_stem.cpp test_scenario.cpp test_machine.cpp
   test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
@@ -150,6 +150,12 @@ foreach(bad IN ITEMS "missing|gap.cutting' = .*cuting.toml: no such cutting scen
             --out ${PROJECT_BINARY_DIR}/test_out/gap_cutting_${name} --cache ${PROJECT_BINARY_DIR}/test_out/gap_cutting_${name}/cache
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# The rate of loading's keys come together: a sensitivity without its reference time is one error.
+add_test(NAME cli.rate_of_loading_without_reference_time_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'rate_of_loading.reference_time': missing \\(required\\)"
+          ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --set rate_of_loading.sensitivity=0.1
+          --out ${PROJECT_BINARY_DIR}/test_out/rate_incomplete
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gap_unknown_effect_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024

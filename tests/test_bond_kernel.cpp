@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -27,8 +28,9 @@ struct Block {
 // 9 x 9 x 7 spheres of 0.5 mm on a 1 mm grid, bonded to their face and edge neighbours; a third
 // of the bonds soften (lambda 2), the rest are brittle; a fifth have a compressive strength;
 // bond damping on; tan_phi the bonds' friction (BondModel::tan_friction); plateau: those that
-// crush do so at a plateau (BondModel::crush_plateau) instead of breaking.
-Block make_block(double tan_phi, bool plateau = false) {
+// crush do so at a plateau (BondModel::crush_plateau) instead of breaking; rate: the strengths
+// rise with the loading rate (BondModel::rate_*, a reference time of the test's own 0.1 ms).
+Block make_block(double tan_phi, bool plateau = false, bool rate = false) {
   Block b;
   const double r = 0.5e-3;
   for (int i = 0; i < 9; ++i)
@@ -52,6 +54,11 @@ Block make_block(double tan_phi, bool plateau = false) {
   b.bm.set_damping(0.1, b.pm);
   b.bm.tan_friction = tan_phi;
   b.bm.crush_plateau = plateau;
+  if (rate) {
+    b.bm.rate_sensitivity = 0.1;
+    b.bm.rate_reference_time = 1e-4;
+    b.bm.rate_max_factor = 1.5;
+  }
   b.bs.init(b.bm, b.ps);
   return b;
 }
@@ -116,8 +123,10 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
   const long steps = 1000;
   // the plain kernel, with the friction term of the shear strength, and with crushing at a plateau
-  const auto [tan_phi, plateau] = GENERATE(std::make_pair(0.0, false), std::make_pair(0.4, false), std::make_pair(0.0, true));
-  Block ref = make_block(tan_phi, plateau);
+  // and with strengths that rise with the loading rate
+  const auto [tan_phi, plateau, rate] = GENERATE(std::make_tuple(0.0, false, false), std::make_tuple(0.4, false, false),
+                                                 std::make_tuple(0.0, true, false), std::make_tuple(0.0, false, true));
+  Block ref = make_block(tan_phi, plateau, rate);
   REQUIRE(ref.bm.size() % 8 != 0);  // the ranges end in a scalar tail too
   run(ref, 1, 1, steps);
   // the comparison covers breaks, damage and intact bonds alike
@@ -139,7 +148,7 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
   } else {
     REQUIRE(crushed > 5);
   }
-  if (tan_phi > 0 || plateau) {  // the term changes which bonds break or soften: the path is exercised
+  if (tan_phi > 0 || plateau || rate) {  // the term changes which bonds break or soften: the path is exercised
     Block plain = make_block(0.0);
     run(plain, 1, 1, steps);
     REQUIRE_FALSE((same_bits(plain.bs.intact, ref.bs.intact) && same_bits(plain.bs.damage, ref.bs.damage)));
@@ -152,8 +161,9 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
     }
     for (int t : {1, 2}) {
       if (l == 1 && t == 1) continue;
-      Block b = make_block(tan_phi, plateau);
+      Block b = make_block(tan_phi, plateau, rate);
       run(b, l, t, steps);
+      CHECK(same_bits(b.bs.load_start, ref.bs.load_start));
       INFO("lanes " << l << ", threads " << t);
       CHECK(same_bits(b.bs.fn, ref.bs.fn));
       CHECK(same_bits(b.bs.ft, ref.bs.ft));
