@@ -1,5 +1,8 @@
 #pragma once
 // Small builders shared by the physics tests.
+#include <functional>
+#include <vector>
+
 #include "sim/simulation.hpp"
 
 namespace testing {
@@ -44,5 +47,40 @@ inline sim::Wall plane_wall(const sim::Vec3& point, const sim::Vec3& normal, int
   w.normal_local = normal.normalized();
   return w;
 }
+
+// Two 0.5 mm spheres `length` apart along x and one bond between them, sphere 1 moved along x
+// at an imposed speed each step (the pulled-bond tests: softening, rate of loading). `configure`
+// sets the bond model's laws before its state is made.
+struct PulledBond {
+  sim::ParticleModel pm;
+  sim::ParticleState ps;
+  sim::BondModel bm;
+  sim::BondState bs;
+  std::vector<sim::BondBreakEvent> ev;
+  double rest_length, time_step;  // m, s (names apart from the tests' own constants)
+  long k = 0;
+  PulledBond(const sim::BondParams& p, double length, double dt, const std::function<void(sim::BondModel&)>& configure = {})
+      : rest_length(length), time_step(dt) {
+    pm.add(0, 0.5e-3, 1000, 0, 0);
+    pm.add(1, 0.5e-3, 1000, 0, 0);
+    ps.resize(2);
+    ps.x[1] = {length, 0, 0};
+    bm.add(0, 1, p);
+    bm.build_csr(2);
+    if (configure) configure(bm);
+    bs.init(bm, ps);
+  }
+  double opening() const { return (ps.x[1] - ps.x[0]).norm() - rest_length; }
+  double force() const { return -bs.force_j[0].dot(sim::Vec3::UnitX()); }  // tension positive (on j: -x)
+  // One step at speed v (m/s); true when the bond broke in it.
+  bool step(double v) {
+    ps.v[1] = {v, 0, 0};
+    ps.x[1] += ps.v[1] * time_step;
+    ev.clear();
+    ++k;
+    sim::update_bonds(bm, bs, ps, time_step, k, k * time_step, pm, ev);
+    return !ev.empty();
+  }
+};
 
 }  // namespace testing

@@ -14,33 +14,14 @@ using sim::Vec3;
 
 constexpr double kn = 1e13, sigma0 = 2e8, L0 = 1.02e-3, dt = 1e-7;
 
-struct Pulled {
-  sim::ParticleModel pm;
-  sim::ParticleState ps;
-  sim::BondModel bm;
-  sim::BondState bs;
-  std::vector<sim::BondBreakEvent> ev;
-  long k = 0;
-  Pulled(double beta, double t_ref, double g_max) {
-    pm.add(0, 0.5e-3, 1000, 0, 0);
-    pm.add(1, 0.5e-3, 1000, 0, 0);
-    ps.resize(2);
-    ps.x[1] = {L0, 0, 0};
-    bm.add(0, 1, sim::BondParams{kn, 4e12, sigma0, 1.5e8, 0.5e-3});
-    bm.build_csr(2);
-    bm.rate_sensitivity = beta;
-    bm.rate_reference_time = t_ref;
-    bm.rate_max_factor = g_max;
-    bs.init(bm, ps);
-  }
-  bool step(double v) {
-    ps.v[1] = {v, 0, 0};
-    ps.x[1] += ps.v[1] * dt;
-    ev.clear();
-    ++k;
-    sim::update_bonds(bm, bs, ps, dt, k, k * dt, pm, ev);
-    return !ev.empty();
-  }
+// A brittle bond of the test's values with the rate law (tests/helpers.hpp).
+struct Pulled : testing::PulledBond {
+  Pulled(double beta, double t_ref, double g_max)
+      : PulledBond(sim::BondParams{kn, 4e12, sigma0, 1.5e8, 0.5e-3}, L0, dt, [&](sim::BondModel& m) {
+          m.rate_sensitivity = beta;
+          m.rate_reference_time = t_ref;
+          m.rate_max_factor = g_max;
+        }) {}
   // Pulls at v until it breaks; the stress at break (Pa).
   double pull_to_break(double v) {
     while (!step(v))

@@ -13,34 +13,14 @@ using sim::Vec3;
 
 constexpr double kn = 1e13, sigma0 = 2e8, L0 = 1.02e-3, dt = 1e-7, speed = 1e-3;
 
-struct Pulled {
-  sim::ParticleModel pm;
-  sim::ParticleState ps;
-  sim::BondModel bm;
-  sim::BondState bs;
-  std::vector<sim::BondBreakEvent> ev;
-  long k = 0;
-  explicit Pulled(double lambda) {
-    pm.add(0, 0.5e-3, 1000, 0, 0);
-    pm.add(1, 0.5e-3, 1000, 0, 0);
-    ps.resize(2);
-    ps.x[1] = {L0, 0, 0};
-    sim::BondParams p{kn, 4e12, sigma0, 1.5e8, 0.5e-3};
-    p.softening = lambda;
-    bm.add(0, 1, p);
-    bm.build_csr(2);
-    bs.init(bm, ps);
-  }
-  double opening() const { return (ps.x[1] - ps.x[0]).norm() - L0; }
-  double force() const { return bs.force_j[0].dot(Vec3::UnitX()) * -1.0; }  // tension positive (on j: -x)
-  bool step(double v) {
-    ps.v[1] = {v, 0, 0};
-    ps.x[1] += ps.v[1] * dt;
-    ev.clear();
-    ++k;
-    sim::update_bonds(bm, bs, ps, dt, k, k * dt, pm, ev);
-    return !ev.empty();
-  }
+// A bond of the test's values with softening ratio lambda (tests/helpers.hpp).
+struct Pulled : testing::PulledBond {
+  explicit Pulled(double lambda)
+      : PulledBond([&] {
+          sim::BondParams p{kn, 4e12, sigma0, 1.5e8, 0.5e-3};
+          p.softening = lambda;
+          return p;
+        }(), L0, dt) {}
 };
 }  // namespace
 
