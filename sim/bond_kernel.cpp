@@ -90,7 +90,10 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    b.sigma.data(), b.tau.data(), b.intact.data(), held, dt, m.tan_friction, m.crush_plateau,
                    nullptr, time, m.rate_sensitivity, m.rate_reference_time, m.rate_max_factor};
   if (m.rate_dependent()) {
-    if (b.load_start.size() != static_cast<size_t>(m.size())) b.load_start.assign(m.size(), -1.0);  // set after init
+    // BondState::init sizes it; a model given the law after init must size it too (no
+    // allocation while stepping)
+    if (b.load_start.size() != static_cast<size_t>(m.size()))
+      throw std::logic_error("update_bonds: the rate law is on but BondState::load_start is not sized (init after setting it)");
     a.load_start = b.load_start.data();
   }
   BreakContext context{&m, &s, &pm, step, time, &events};

@@ -92,15 +92,7 @@ int gap_selftest(const GapSelftestArgs& a) {
   for (const auto& t : stem::lab_tests())
     if (std::find(names.begin(), names.end(), t.name) != names.end())
       diameter[t.name] = nominal_diameter(c.scenarios + "/" + t.label + ".toml", t.dogbone);
-  if (!c.cutting.empty()) {
-    diameter[kCuttingTest] = nominal_diameter(c.cutting, false);
-    for (const auto& kv : c.cutting_set)  // a diameter laid over the scenario is the one cut
-      if (kv.rfind("stem.diameter=", 0) == 0) {
-        std::string v = kv.substr(kv.find('=') + 1);
-        if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-        diameter[kCuttingTest] = sim::parse_quantity(v, sim::Dim::length);
-      }
-  }
+  if (!c.cutting.empty()) diameter[kCuttingTest] = c.cutting_diameter;
   const std::string out = a.batch.out.empty() ? "out/gap_selftest" : a.batch.out;
   const std::string cache = a.cache.empty() ? "out/gap_cache" : a.cache;
 

@@ -214,11 +214,11 @@ GapConfig read_gap_config(const std::string& file) {
   if (!(c.features.linear_lo < c.features.linear_hi))
     throw sim::UserError(file + ": features.linear_low must be below features.linear_high");
   if (!fs::exists(c.params)) throw sim::UserError(file + ": gap.base_parameters: " + c.params + ": no such file");
-  if (!c.cutting.empty()) check_cutting_scenario(c);
+  if (!c.cutting.empty()) c.cutting_diameter = check_cutting_scenario(c);
   return c;
 }
 
-void check_cutting_scenario(const GapConfig& c) {
+double check_cutting_scenario(const GapConfig& c) {
   // Read as its runs will read it (the base's parameters laid over, then the --set strings), so a
   // wrong key or value is one error now, before anything is simulated, not a failed child later.
   scenario::ScenarioReader cut(c.cutting);
@@ -231,6 +231,7 @@ void check_cutting_scenario(const GapConfig& c) {
   cut.quantity("reference.peak_force", sim::Dim::force, 0.0, scenario::Range::non_negative());
   cut.check_all_used();
   machine::check_cutting_setup(setup);
+  return setup.geometry.diameter;
 }
 
 std::vector<GapSimulation> plan_simulations(const GapConfig& c, const std::string& cache, const std::vector<std::string>& labels,

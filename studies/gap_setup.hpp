@@ -26,6 +26,7 @@ struct GapConfig {
   // test"). Empty: measured cutting rows are listed as not compared.
   std::string cutting;
   std::vector<std::string> cutting_set;
+  double cutting_diameter = 0;  // m, the cut stem's, as its runs read it (the sets laid over)
   int threads = 1;
   calibration::CurveFeatureSettings features;
   std::vector<const calibration::EffectInfo*> effects;  // [effects] try (empty: only the gap map)
@@ -49,8 +50,8 @@ struct GapConfig {
 };
 GapConfig read_gap_config(const std::string& file);
 // gap.cutting read as its runs read it (the base's parameters and the --set strings laid over):
-// throws the first wrong key or value.
-void check_cutting_scenario(const GapConfig& c);
+// throws the first wrong key or value; returns the cut stem's diameter, m.
+double check_cutting_scenario(const GapConfig& c);
 
 // One simulation: a parameter set (as TOML text) on the lab tests, in cache/sim_<key>.
 struct GapSimulation {
