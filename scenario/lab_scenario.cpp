@@ -217,6 +217,7 @@ static void read_shear(ScenarioReader& r, stem::LabSetup& s) {
   f.blade_thickness = r.quantity("test.blade_thickness", Dim::length, f.blade_thickness, Range::positive());
   f.clearance = r.quantity("test.clearance", Dim::length, f.clearance, Range::non_negative());
   f.block_length = r.quantity("test.block_length", Dim::length, f.block_length, Range::positive());
+  f.planes = r.integer("test.shear_planes", f.planes, 1, 2);
   if (2 * (0.5 * f.blade_thickness + f.clearance + f.block_length) > s.geometry.length)
     r.fail("test.block_length", "", "the slot and the two support blocks must fit on the stem (stem.length)");
 }

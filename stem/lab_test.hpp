@@ -47,10 +47,14 @@ struct BendingFixture {
 // Shear fracture: the stem lies on two steel support blocks with a slot between them; a
 // hold-down block above each support keeps the stem from lifting; a flat-edged steel blade
 // is driven down through the slot (the load cell).
+// With `planes` = 1 the stem is held on one side only (a support and a hold-down block at -x),
+// the blade passing the block's face: one plane shears (a guillotine), the free side is pushed
+// away. The study does not say which its fixture was (docs/stem.md, "Shear fracture").
 struct ShearFixture {
   double blade_thickness = 2e-3;   // m, along the stem axis
   double clearance = 0.1e-3;       // m, between the blade and each support block
   double block_length = 20e-3;     // m, of each support and hold-down block along the stem
+  int planes = 2;                  // shear planes: 2 (a block each side of the blade) or 1
 };
 
 // Axial tension: the dog-bone's shoulders are held by grips (clamped particles); the right

@@ -156,6 +156,12 @@ add_test(NAME cli.rate_of_loading_without_reference_time_is_one_clear_error
           ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --set rate_of_loading.sensitivity=0.1
           --out ${PROJECT_BINARY_DIR}/test_out/rate_incomplete
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The shear fixture's planes: 1 or 2, anything else one error naming the key.
+add_test(NAME cli.shear_planes_3_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'test.shear_planes' = 3: out of range: must be an integer from 1 to 2"
+          ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/shear.toml --set test.shear_planes=3
+          --out ${PROJECT_BINARY_DIR}/test_out/shear_planes_3
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gap_unknown_effect_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "gap_unknown_effect.toml: effects.try: unknown effect 'bark' \\(the library: anisotropy"
           ${PROJECT_BINARY_DIR}/stemcut gap ${CMAKE_CURRENT_SOURCE_DIR}/data/gap_unknown_effect.toml --measured scenarios/measured/cao2024

@@ -6,6 +6,7 @@
 #include "scenario/lab_scenario.hpp"
 #include "stem/dogbone.hpp"
 #include "stem/lab_test.hpp"
+#include "stem/shear_test.hpp"
 
 namespace {
 
@@ -142,6 +143,31 @@ TEST_CASE("Action equals reaction at the tension grips: each reads the bonds tha
   // fast reduced run (1 m/s)
   CHECK(s.clamps[0].state.force.x() > 5);
   CHECK(s.clamps[0].state.force.x() == Approx(-s.clamps[1].state.force.x()).epsilon(0.05));
+}
+
+TEST_CASE("Single shear: the stem held on one side only, one plane shears at the block's face, below the double shear's peak", "[lab][shear]") {
+  auto two = tiny("shear");
+  auto one = tiny("shear");
+  one.shear.planes = 1;
+  const auto rig1 = stem::build_rig(one);
+  const auto rig2 = stem::build_rig(two);
+  // the blade and one support and hold-down (against two of each)
+  CHECK(rig1.sim->walls.size() == 3);
+  CHECK(rig2.sim->walls.size() == 5);
+  for (const auto& w : rig1.sim->walls) CHECK(w.name.find("_right") == std::string::npos);
+  CHECK(stem::describe_shear_rig(one).find("single shear") != std::string::npos);
+  stem::RunOptions opt;
+  const auto r1 = stem::run_lab(one, opt);
+  const auto r2 = stem::run_lab(two, opt);
+  INFO("single shear " << r1.curve.peak_force << " N (" << r1.breaks << " breaks), double " << r2.curve.peak_force << " N ("
+                       << r2.breaks << ")");
+  CHECK(r1.fractured);
+  // one plane holds less than two, and more than half of them (the free side is pushed, not
+  // sheared clean: bending adds to the plane's load)
+  CHECK(r1.curve.peak_force < 0.9 * r2.curve.peak_force);
+  CHECK(r1.curve.peak_force > 0.5 * r2.curve.peak_force);
+  one.shear.planes = 3;
+  CHECK_THROWS_WITH(stem::build_rig(one), Catch::Contains("allowed: 1 or 2"));
 }
 
 TEST_CASE("Reduced radial compression, axial tension and shear runs fracture", "[lab]") {
