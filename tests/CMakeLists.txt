@@ -156,6 +156,14 @@ add_test(NAME cli.rate_of_loading_without_reference_time_is_one_clear_error
           ${PROJECT_BINARY_DIR}/stemcut run scenarios/tests/reduced/cutting.toml --set rate_of_loading.sensitivity=0.1
           --out ${PROJECT_BINARY_DIR}/test_out/rate_incomplete
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The single-shear reading's files resolve (scenarios/single_shear/: links to the lab tests, its
+# shear, the joint file and its factors): the joint writes its design's job list.
+add_test(NAME cli.single_shear_joint_writes_its_job_list
+  COMMAND ${PROJECT_BINARY_DIR}/stemcut joint scenarios/single_shear/joint.toml
+          --job-list ${PROJECT_BINARY_DIR}/test_out/single_shear_joint/jobs.txt --out ${PROJECT_BINARY_DIR}/test_out/single_shear_joint
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.single_shear_joint_writes_its_job_list PROPERTIES
+  PASS_REGULAR_EXPRESSION "9 of 9 validations of the four tests to do, written to")
 # The shear fixture's planes: 1 or 2, anything else one error naming the key.
 add_test(NAME cli.shear_planes_3_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'test.shear_planes' = 3: out of range: must be an integer from 1 to 2"
