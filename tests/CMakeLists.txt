@@ -164,6 +164,10 @@ add_test(NAME cli.single_shear_joint_writes_its_job_list
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.single_shear_joint_writes_its_job_list PROPERTIES
   PASS_REGULAR_EXPRESSION "9 of 9 validations of the four tests to do, written to")
+# The single-shear file stays the double shear's copy but for its planes and speed.
+add_test(NAME output.single_shear_scenario_matches_the_double_shear
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_single_shear_copy.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The shear fixture's planes: 1 or 2, anything else one error naming the key.
 add_test(NAME cli.shear_planes_3_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'test.shear_planes' = 3: out of range: must be an integer from 1 to 2"
