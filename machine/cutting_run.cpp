@@ -42,6 +42,7 @@ namespace {
 // |z|) and how far its faces reach along the stem from the cut plane, the tilt included.
 struct BladeExtent {
   double radius = 0, half_thickness = 0, reach = 0;
+  double tip_z = 0;  // the edge's tip along the axis (local z): the middle of the rim's outermost vertices' z
 };
 BladeExtent blade_extent(const CuttingSetup& S) {
   BladeExtent e;
@@ -49,8 +50,28 @@ BladeExtent blade_extent(const CuttingSetup& S) {
     e.radius = std::max(e.radius, std::hypot(v.x(), v.y()));
     e.half_thickness = std::max(e.half_thickness, std::abs(v.z()));
   }
+  // the tip: the vertices at the largest radius (within 1e-9 of it; a single bevel's land, a
+  // double bevel's tip at mid-thickness, a tooth's point)
+  double zlo = INFINITY, zhi = -INFINITY;
+  for (const auto& v : S.cutter_mesh->vertices())
+    if (std::hypot(v.x(), v.y()) >= e.radius * (1 - 1e-9)) {
+      zlo = std::min(zlo, v.z());
+      zhi = std::max(zhi, v.z());
+    }
+  e.tip_z = 0.5 * (zlo + zhi);
   e.reach = e.half_thickness / std::cos(S.tilt) + 0.5 * S.geometry.diameter * std::abs(std::tan(S.tilt));
   return e;
+}
+
+// The q-quantile of the values, interpolated linearly between the order statistics at q (n - 1)
+// (numpy's default, so that a check from run.h5 gets the same number); NaN when there are none.
+double quantile_linear(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t k = static_cast<size_t>(at);
+  if (k + 1 >= v.size()) return v.back();
+  return v[k] + (at - static_cast<double>(k)) * (v[k + 1] - v[k]);
 }
 }  // namespace
 
@@ -131,6 +152,10 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   b.feed_direction = sim::Vec3::UnitY();
   const BladeExtent blade = blade_extent(S);
   const double R = blade.radius, half_thickness = blade.half_thickness, blade_reach = blade.reach;
+  // the normal of the blade's mid-plane toward the free end, and the tip's height along it (the
+  // mesh's local z is the cutter's axis, which points to the free end with the flat face to the stubble)
+  const double to_free = S.flat_face_to_stubble ? 1.0 : -1.0;
+  const double tip_height = to_free * blade.tip_z;
   const CutterPlacement place = place_cutter(S, R);
   b.cutter_radius = R;
   b.cutter_centre = place.centre;
@@ -191,6 +216,10 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     out->set_reference_plane(sim::Vec3(S.cut_position, 0, 0), b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0),
                              half_thickness);
     out->set_attribute("cutter_face_to_stubble", S.flat_face_to_stubble ? "flat" : "bevel");
+    // the edge's tip, m from the blade's mid-plane along the reference plane's normal (+: toward
+    // the free end): -half thickness with the flat face to the stubble, + with the bevel, 0 with a
+    // double bevel
+    out->set_attribute("edge_tip_height", tip_height);
     out->write_static(s);
     for (const auto& part : S.parts) out->add_part(part.name, *part.mesh, part.rides != Rides::frame);
   }
@@ -214,12 +243,15 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     }
   };
   std::vector<int> broken;  // bond indices, in order
+  std::vector<double> depth_below_tip;  // m, of each break, toward the stubble from the edge's tip
   const sim::Vec3 blade_point(S.cut_position, 0, 0);  // on the blade's mid-plane (normal: the cutter's axis)
   const std::function<void()> record_breaks = [&] {
     if (s.new_breaks.empty()) return;
     for (const auto& e : s.new_breaks) {
       broken.push_back(e.bond);
-      if (std::abs((e.midpoint - blade_point).dot(b.cutter_axis)) <= half_thickness + kAtBladeMargin) ++res.breaks_at_blade;
+      const double height = (e.midpoint - blade_point).dot(b.cutter_axis);  // along the axis from the mid-plane
+      if (std::abs(height) <= half_thickness + kAtBladeMargin) ++res.breaks_at_blade;
+      depth_below_tip.push_back(tip_height - to_free * height);
     }
     if (out) out->append_breaks(s.new_breaks);
   };
@@ -269,6 +301,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     if (done) break;
   }
   res.broken_bonds = static_cast<long>(s.total_breaks);
+  res.break_depth_below_tip_p90 = quantile_linear(depth_below_tip, 0.9);
+  res.edge_tip_height = tip_height;
   res.dem_steps = static_cast<long>(s.step_count);
   res.rebuilds = static_cast<long>(s.rebuild_count);
   const sim::Wall& cw = s.walls[wi];

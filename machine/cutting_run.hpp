@@ -10,6 +10,7 @@
 // at `radial_angle` from the cutter's line of feed (0: head-on, at the rim point nearest the
 // stem), starting `approach_gap` away.
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -93,6 +94,12 @@ struct CuttingResult {
   // broken bonds whose midpoint, as it broke, lay within kAtBladeMargin of the blade's faces
   // (|distance to the blade's mid-plane| <= half thickness + margin): "severed at the blade"
   long breaks_at_blade = 0;
+  // m: the depth below the edge's tip (toward the stubble) within which 90 % of the broken bonds
+  // lay as they broke; NaN when none broke. Unlike breaks_at_blade it does not depend on how much
+  // of the blade's body lies below its tip (1 mm of margin below the tip with the flat face to the
+  // stubble, 4 mm with the bevel to it: docs/machine.md, "The cutter's own geometry").
+  double break_depth_below_tip_p90 = NAN;
+  double edge_tip_height = 0;  // m: the edge's tip from the blade's mid-plane, + toward the free end
   int particles = 0;
   int clamped = 0;  // spheres the clamp holds
   double cutter_mass = 0, cutter_inertia = 0, carriage_mass = 0, rotor_inertia = 0;  // as used: kg, kg m^2

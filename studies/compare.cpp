@@ -230,6 +230,7 @@ int compare(const BatchArgs& a) {
       {"mean_force", "mean clamp force in contact (N)"}, {"energy", "cutting energy, clamp force x travel (mJ)"},
       {"speed_drop", "cutter speed drop (rpm)"},           {"sharp_drops", "sharp drops"},
       {"breaks_at_blade_fraction", "broken bonds within 1 mm of the blade's faces (%)"},
+      {"break_depth_below_tip_p90", "depth below the edge's tip holding 90 % of the broken bonds (mm)"},
       {"travel_at_separation", "travel at the free end's separation (mm; -: not separated)"},
       {"stubble_mean_height", "stubble face height from the cut plane (mm)"},
       {"stubble_rq", "stubble Rq (mm)"},                  {"stubble_peak_to_valley", "stubble peak-to-valley (mm)"},
@@ -247,6 +248,7 @@ int compare(const BatchArgs& a) {
     const double v = num(c, k);
     if (k.find("torn") != std::string::npos || k == "breaks_at_blade_fraction") return 100 * v;
     if (k == "travel_at_separation") return v < 0 ? NAN : 1e3 * v;
+    if (k == "break_depth_below_tip_p90") return 1e3 * v;  // NaN in a summary from before it was counted
     if (k.find("rq") != std::string::npos || k.find("peak_to_valley") != std::string::npos || k.find("damage") != std::string::npos ||
         k.find("height") != std::string::npos)
       return std::abs(v) < 1e-12 ? 0.0 : 1e3 * v;  // (a flat face's Rq is 0, not round-off)

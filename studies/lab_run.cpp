@@ -176,6 +176,10 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   std::printf("[%s] at the blade: %ld of %ld broken bonds (%.1f %%) within %.3g mm of the blade's faces\n", name.c_str(),
               r.breaks_at_blade, r.broken_bonds, r.broken_bonds ? 100.0 * r.breaks_at_blade / r.broken_bonds : 0.0,
               machine::kAtBladeMargin * 1e3);
+  if (std::isfinite(r.break_depth_below_tip_p90))
+    std::printf("[%s] 90 %% of the broken bonds within %.3f mm below the edge's tip (toward the stubble; the tip %+.3f mm "
+                "from the blade's mid-plane)\n",
+                name.c_str(), r.break_depth_below_tip_p90 * 1e3, r.edge_tip_height * 1e3);
   if (r.separation_time < 0) {
     std::printf("[%s] faces: not measured (the free end has not parted from the stubble)\n", name.c_str());
   } else {
@@ -204,6 +208,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   sum.count("broken_bonds", r.broken_bonds);
   sum.count("breaks_at_blade", r.breaks_at_blade);
   sum.value("breaks_at_blade_fraction", r.broken_bonds ? static_cast<double>(r.breaks_at_blade) / r.broken_bonds : NAN, "-");
+  sum.value("break_depth_below_tip_p90", r.break_depth_below_tip_p90, "m");
   sum.value("min_cutter_speed", r.min_cutter_rpm, "rpm");
   sum.value("peak_clamp_force", r.peak_clamp_force, "N");
   sum.value("first_contact_time", r.first_contact_time, "s");

@@ -105,6 +105,18 @@ if cutting:
     summary = {r[0]: r[1] for r in rows[1:]}
     assert int(summary["breaks_at_blade"]) == near.sum(), (summary["breaks_at_blade"], near.sum())
     assert abs(float(summary["breaks_at_blade_fraction"]) - near.mean()) < 1e-5, (summary["breaks_at_blade_fraction"], near.mean())
+    h = f.attrs["cutter_half_thickness"]
+    # the depth below the edge's tip that holds 90 % of the breaks, from the table and the tip's
+    # height (this blade's flat face to the stubble: the tip on that face, half a thickness below)
+    tip = f.attrs["edge_tip_height"]
+    face = f.attrs["cutter_face_to_stubble"]
+    face = face.decode() if isinstance(face, bytes) else face
+    # a single bevel's tip is its land (0.05 mm here) on the flat face
+    assert abs(tip - (-h if face == "flat" else h)) <= 0.03e-3, (face, tip, h)
+    depth = tip - (b["x"] - f.attrs["cut_plane_x"])
+    p90 = float(summary["break_depth_below_tip_p90"])
+    assert abs(p90 - np.percentile(depth, 90)) <= 1e-5 * abs(p90), (p90, np.percentile(depth, 90))  # summary.csv's 6 digits
+    assert 0 < p90 < 0.01, p90
     # the side of the cut plane: stubble (-1) below the blade, free end (+1) above, 0 within it
     rel = b["x"] - f.attrs["cut_plane_x"]
     h = f.attrs["cutter_half_thickness"]
