@@ -213,7 +213,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     out->set_attribute("cut_plane_x", S.cut_position);
     out->set_attribute("cutter_half_thickness", half_thickness);
     // breaks below the blade (-1) are on the stubble's side, above it (+1) on the free end's
-    out->set_reference_plane(sim::Vec3(S.cut_position, 0, 0), b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0),
+    out->set_reference_plane(sim::Vec3(S.cut_position, 0, 0), b.cutter_axis * to_free,
                              half_thickness);
     out->set_attribute("cutter_face_to_stubble", S.flat_face_to_stubble ? "flat" : "bevel");
     // the edge's tip, m from the blade's mid-plane along the reference plane's normal (+: toward
@@ -317,7 +317,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
       for (int p = 0; p < s.model.size(); ++p)
         face_cell = face_cell > 0 ? std::min(face_cell, 2 * s.model.radius[p]) : 2 * s.model.radius[p];
     const CutFaces faces = measure_faces(s, x0, stubble_held.front(), broken, S.cut_position,
-                                         b.cutter_axis * (S.flat_face_to_stubble ? 1.0 : -1.0), half_thickness,
+                                         b.cutter_axis * to_free, half_thickness,
                                          face_cell);
     res.stubble_face = faces.stubble;
     res.free_face = faces.free_end;

@@ -107,11 +107,12 @@ if cutting:
     assert abs(float(summary["breaks_at_blade_fraction"]) - near.mean()) < 1e-5, (summary["breaks_at_blade_fraction"], near.mean())
     h = f.attrs["cutter_half_thickness"]
     # the depth below the edge's tip that holds 90 % of the breaks, from the table and the tip's
-    # height (this blade's flat face to the stubble: the tip on that face, half a thickness below)
+    # height along the normal toward the free end (+x, the blade untilted); a single bevel's tip is
+    # its land (0.05 mm here) on the flat face: below the mid-plane with the flat face to the
+    # stubble, above it with the bevel
     tip = f.attrs["edge_tip_height"]
     face = f.attrs["cutter_face_to_stubble"]
     face = face.decode() if isinstance(face, bytes) else face
-    # a single bevel's tip is its land (0.05 mm here) on the flat face
     assert abs(tip - (-h if face == "flat" else h)) <= 0.03e-3, (face, tip, h)
     depth = tip - (b["x"] - f.attrs["cut_plane_x"])
     p90 = float(summary["break_depth_below_tip_p90"])
