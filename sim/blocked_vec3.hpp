@@ -3,7 +3,8 @@
 // 8 z components ("array of structures of arrays"): the bond kernel moves 4 or 8 consecutive
 // bonds' vectors with whole-vector loads and stores instead of lane by lane, and the array stays
 // one stream for the prefetchers (a plain structure of arrays, three streams per vector, was
-// tried on the Intel Xeon and was slower: benchmarks/2026-12-17-bond-kernel-simd.md).
+// tried on the Intel Xeon and was slower: benchmarks/2026-12-17-bond-kernel-simd.md). Of double
+// (the bonds' state) or float (their per-step outputs).
 //
 // Item k's component c is at block_index(k, c); the kernel files compute the same index from
 // the raw data() (sim/bond_kernel_impl.hpp, with the block of sim/bond_kernel.hpp).
@@ -14,48 +15,55 @@
 
 namespace sim {
 
-class BlockedVec3 {
+template <class T> class BlockedVec3Of {
  public:
   static constexpr int kBlock = kBondVectorBlock;
   static long block_index(long k, int c) { return (k / kBlock) * (3 * kBlock) + c * kBlock + k % kBlock; }
 
   void assign(long n, const Vec3& v) {
     n_ = n;
-    d_.assign(static_cast<size_t>((n + kBlock - 1) / kBlock * 3 * kBlock), 0.0);
+    d_.assign(static_cast<size_t>((n + kBlock - 1) / kBlock * 3 * kBlock), T(0));
     if (v != Vec3::Zero())
       for (long k = 0; k < n; ++k) set(k, v);
   }
   long size() const { return n_; }
   Vec3 operator[](long k) const {
-    const double* b = d_.data() + block_index(k, 0);
-    return {b[0], b[kBlock], b[2 * kBlock]};
+    const T* b = d_.data() + block_index(k, 0);
+    return {double(b[0]), double(b[kBlock]), double(b[2 * kBlock])};
   }
   void set(long k, const Vec3& v) {
-    double* b = d_.data() + block_index(k, 0);
-    b[0] = v.x();
-    b[kBlock] = v.y();
-    b[2 * kBlock] = v.z();
+    T* b = d_.data() + block_index(k, 0);
+    b[0] = static_cast<T>(v.x());
+    b[kBlock] = static_cast<T>(v.y());
+    b[2 * kBlock] = static_cast<T>(v.z());
   }
   void set_zero(long k) { set(k, Vec3::Zero()); }
   // Adds item k to `to` (the per-particle gather), without building a temporary.
   void add_to(long k, Vec3& to) const {
-    const double* b = d_.data() + block_index(k, 0);
-    to.x() += b[0];
-    to.y() += b[kBlock];
-    to.z() += b[2 * kBlock];
+    const T* b = d_.data() + block_index(k, 0);
+    to.x() += double(b[0]);
+    to.y() += double(b[kBlock]);
+    to.z() += double(b[2 * kBlock]);
   }
   void subtract_from(long k, Vec3& to) const {
-    const double* b = d_.data() + block_index(k, 0);
-    to.x() -= b[0];
-    to.y() -= b[kBlock];
-    to.z() -= b[2 * kBlock];
+    const T* b = d_.data() + block_index(k, 0);
+    to.x() -= double(b[0]);
+    to.y() -= double(b[kBlock]);
+    to.z() -= double(b[2 * kBlock]);
   }
-  double* data() { return d_.data(); }
-  const double* data() const { return d_.data(); }
+  T* data() { return d_.data(); }
+  const T* data() const { return d_.data(); }
 
  private:
-  std::vector<double> d_;  // padded to whole blocks (the padding stays zero)
+  std::vector<T> d_;  // padded to whole blocks (the padding stays zero)
   long n_ = 0;
 };
+
+// The bonds' state (the stored forces, moments and normal), which each step updates by
+// increments: double.
+using BlockedVec3 = BlockedVec3Of<double>;
+// The bonds' per-step outputs, written by the kernel and read once by the gather: single
+// precision (sim/bonds.hpp, BondState).
+using BlockedVec3f = BlockedVec3Of<float>;
 
 }  // namespace sim

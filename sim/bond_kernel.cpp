@@ -87,7 +87,7 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    s.x.data()->data(), s.v.data()->data(), s.w.data()->data(),
                    b.fn.data(), b.mn.data(), b.ft.data(), b.mt.data(), b.n.data(),
                    b.force_j.data(), b.torque_i.data(), b.torque_j.data(),
-                   b.sigma.data(), b.tau.data(), b.intact.data(), held, dt, m.tan_friction, m.crush_plateau,
+                   b.intact.data(), held, dt, m.tan_friction, m.crush_plateau,
                    nullptr, time, m.rate_sensitivity, m.rate_reference_time, m.rate_max_factor};
   if (m.rate_dependent()) {
     // BondState::init sizes it; a model given the law after init must size it too (no

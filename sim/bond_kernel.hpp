@@ -18,19 +18,19 @@ constexpr int kBondVectorBlock = 8;
 
 // Raw views of the BondModel (constant) and BondState (changing) arrays and the particles'.
 // The particles' vectors are 3 doubles per item (Vec3 is 3 contiguous doubles); the bonds'
-// (ft, mt, nv and the three outputs) are blocked, as above.
+// (ft, mt, nv and the three outputs, those in float) are blocked, as above.
 struct BondKernelArgs {
   const int* bi;
   const int* bj;
-  const double *knA, *ksA, *knI, *ksJ, *inv_area, *rb_I, *rb_J, *inv_smax, *inv_tmax;
-  const double *c_n, *c_t, *c_tw, *c_b;  // null when the bonds are undamped
+  const float *knA, *ksA, *knI, *ksJ;    // single precision (BondModel)
+  const double *inv_area, *rb_I, *rb_J, *inv_smax, *inv_tmax;
+  const float *c_n, *c_t, *c_tw, *c_b;   // single precision; null when the bonds are undamped
   const double* inv_scmax;               // 1 / compressive strength; null when no bond crushes
   const double* lambda;                  // null when no bond softens
   double* damage;                        // null when no bond softens
   const double *x, *v, *w;
   double *fn, *mn, *ft, *mt, *nv;
-  double *force_j, *torque_i, *torque_j;
-  float *sigma, *tau;
+  float *force_j, *torque_i, *torque_j;  // single precision (BondState)
   std::uint8_t* intact;
   const std::uint8_t* held;  // null, or 1 per bond that is passed by (held rigidly: update_bonds)
   double dt;

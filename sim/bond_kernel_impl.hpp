@@ -128,19 +128,32 @@ template <int W> struct FloatLanes;
 template <> struct FloatLanes<4> { using type = float __attribute__((vector_size(16))); };
 template <> struct FloatLanes<8> { using type = float __attribute__((vector_size(32))); };
 
-// Lanes k0 .. of a float array (the stresses kept for output), the lanes of `live` only.
-template <class V> inline void store_float(float* p, const V& a, unsigned live) {
+// The same from a per-bond array of floats (the stiffness and damper products), each widened
+// to double exactly.
+template <class V> inline V load(const float* p, long k0) {
   if constexpr (kLanes<V> == 1) {
-    *p = static_cast<float>(a);
+    return static_cast<double>(p[k0]);
   } else {
     using F = typename FloatLanes<kLanes<V>>::type;
-    const F f = __builtin_convertvector(a, F);
-    if (live == (1u << kLanes<V>) - 1) {
-      __builtin_memcpy(p, &f, sizeof(F));
-    } else {
-      for (int l = 0; l < kLanes<V>; ++l)
-        if ((live >> l) & 1u) p[l] = f[l];
-    }
+    F f;
+    __builtin_memcpy(&f, p + k0, sizeof(F));
+    return __builtin_convertvector(f, V);
+  }
+}
+
+// Items k0 .. k0 + lanes - 1 of a blocked per-bond vector array of floats (the outputs), each
+// component rounded to the nearest float.
+template <class V> inline void store3b_float(float* p, long k0, const V3<V>& a) {
+  if constexpr (kLanes<V> == 1) {
+    p[blocked(k0, 0)] = static_cast<float>(a.x);
+    p[blocked(k0, 1)] = static_cast<float>(a.y);
+    p[blocked(k0, 2)] = static_cast<float>(a.z);
+  } else {
+    using F = typename FloatLanes<kLanes<V>>::type;
+    const F fx = __builtin_convertvector(a.x, F), fy = __builtin_convertvector(a.y, F), fz = __builtin_convertvector(a.z, F);
+    __builtin_memcpy(p + blocked(k0, 0), &fx, sizeof(F));
+    __builtin_memcpy(p + blocked(k0, 1), &fy, sizeof(F));
+    __builtin_memcpy(p + blocked(k0, 2), &fz, sizeof(F));
   }
 }
 
@@ -295,7 +308,6 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   const V3<V> arm = half * cross(n, F);
   const V3<V> torque_j = M - arm;   // (-half n) x F
   const V3<V> torque_i = -M - arm;  // (half n) x (-F)
-  const V sig = keep * sigma, ta = keep * tau;
   // The vectors, whole: a lane that is not live (broken, or held by a clamp) keeps its state,
   // and carries no force, nor does one that breaks now (the gather adds every bond's outputs).
   const auto live_m = lane_mask<V>(live);
@@ -304,14 +316,12 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   store3b(a.nv, k0, select(live_m, n, n_old));
   store3b(a.ft, k0, select(live_m, f_t, ft_old));
   store3b(a.mt, k0, select(live_m, m_t, mt_old));
-  store3b(a.force_j, k0, select(carries, F, zero));
-  store3b(a.torque_j, k0, select(carries, torque_j, zero));
-  store3b(a.torque_i, k0, select(carries, torque_i, zero));
+  store3b_float(a.force_j, k0, select(carries, F, zero));
+  store3b_float(a.torque_j, k0, select(carries, torque_j, zero));
+  store3b_float(a.torque_i, k0, select(carries, torque_i, zero));
   store<V>(a.fn + k0, live_m ? f_n : fn_old);
   store<V>(a.mn + k0, live_m ? m_n : mn_old);
   if (a.lambda) store<V>(a.damage + k0, live_m ? damage : damage_old);
-  store_float<V>(a.sigma + k0, sig, live);
-  store_float<V>(a.tau + k0, ta, live);
   unsigned breaking = 0;  // the live lanes that break now: their events
   for (int l = 0; l < W; ++l) breaking |= static_cast<unsigned>(m_lane(breaks, l)) << l;
   breaking &= live;

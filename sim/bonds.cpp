@@ -23,10 +23,10 @@ int BondModel::add(int a, int b, const BondParams& p) {
   if (p.sigma_c_max > 0) crushes = true;
   const int k = size() - 1;
   const double A = area(k), I = inertia(k), J = polar(k);  // from radius[k]
-  knA.push_back(p.kn * A);
-  ksA.push_back(p.ks * A);
-  knI.push_back(p.kn * I);
-  ksJ.push_back(p.ks * J);
+  knA.push_back(static_cast<float>(p.kn * A));
+  ksA.push_back(static_cast<float>(p.ks * A));
+  knI.push_back(static_cast<float>(p.kn * I));
+  ksJ.push_back(static_cast<float>(p.ks * J));
   inv_area.push_back(1.0 / A);
   rb_over_I.push_back(p.radius / I);
   rb_over_J.push_back(p.radius / J);
@@ -37,23 +37,24 @@ int BondModel::add(int a, int b, const BondParams& p) {
 
 void BondModel::reserve(int n) {
   for (auto* v : {&i, &j}) v->reserve(n);
-  for (auto* v : {&kn, &ks, &sigma_max, &tau_max, &radius, &grain_angle, &softening, &inv_sigma_c_max, &knA, &ksA,
-                  &knI, &ksJ, &inv_area, &rb_over_I, &rb_over_J, &inv_sigma_max, &inv_tau_max})
+  for (auto* v : {&kn, &ks, &sigma_max, &tau_max, &radius, &grain_angle, &softening, &inv_sigma_c_max, &inv_area,
+                  &rb_over_I, &rb_over_J, &inv_sigma_max, &inv_tau_max})
     v->reserve(n);
+  for (auto* v : {&knA, &ksA, &knI, &ksJ}) v->reserve(n);
 }
 
 void BondModel::set_damping(double zeta, const ParticleModel& pm) {
   const int nb = size();
-  c_n.assign(nb, 0.0); c_t.assign(nb, 0.0); c_tw.assign(nb, 0.0); c_b.assign(nb, 0.0);
+  c_n.assign(nb, 0.0f); c_t.assign(nb, 0.0f); c_tw.assign(nb, 0.0f); c_b.assign(nb, 0.0f);
   if (zeta <= 0) { c_n.clear(); c_t.clear(); c_tw.clear(); c_b.clear(); return; }
   for (int k = 0; k < nb; ++k) {
     const double mi = pm.mass[i[k]], mj = pm.mass[j[k]];
     const double Ii = pm.inertia[i[k]], Ij = pm.inertia[j[k]];
     const double m_star = mi * mj / (mi + mj), I_star = Ii * Ij / (Ii + Ij);
-    c_n[k] = 2 * zeta * std::sqrt(knA[k] * m_star);
-    c_t[k] = 2 * zeta * std::sqrt(ksA[k] * m_star);
-    c_tw[k] = 2 * zeta * std::sqrt(ksJ[k] * I_star);
-    c_b[k] = 2 * zeta * std::sqrt(knI[k] * I_star);
+    c_n[k] = static_cast<float>(2 * zeta * std::sqrt(knA[k] * m_star));
+    c_t[k] = static_cast<float>(2 * zeta * std::sqrt(ksA[k] * m_star));
+    c_tw[k] = static_cast<float>(2 * zeta * std::sqrt(ksJ[k] * I_star));
+    c_b[k] = static_cast<float>(2 * zeta * std::sqrt(knI[k] * I_star));
   }
 }
 
@@ -106,8 +107,6 @@ void BondState::init(const BondModel& m, const ParticleState& s) {
   force_j.assign(nb, Vec3::Zero());
   torque_i.assign(nb, Vec3::Zero());
   torque_j.assign(nb, Vec3::Zero());
-  sigma.assign(nb, 0.f);
-  tau.assign(nb, 0.f);
   if (m.softens) damage.assign(nb, 0.0); else damage.clear();
   if (m.rate_dependent()) load_start.assign(nb, -1.0); else load_start.clear();
 }
@@ -116,6 +115,16 @@ int BondState::count_intact() const {
   int c = 0;
   for (auto v : intact) c += v;
   return c;
+}
+
+BondStress bond_stress(const BondModel& m, const BondState& b, int k) {
+  const Vec3 ft = b.ft[k], mt = b.mt[k];
+  const double mt_norm = std::sqrt(mt.x() * mt.x() + mt.y() * mt.y() + mt.z() * mt.z());
+  const double ft_norm = std::sqrt(ft.x() * ft.x() + ft.y() * ft.y() + ft.z() * ft.z());
+  const double sigma = -b.fn[k] * m.inv_area[k] + mt_norm * m.rb_over_I[k];
+  const double tau = ft_norm * m.inv_area[k] + std::abs(b.mn[k]) * m.rb_over_J[k];
+  const double keep = b.damage.empty() ? 1.0 : 1.0 - b.damage[k];
+  return {keep * sigma, keep * tau};
 }
 
 double bond_energy(const BondModel& m, const BondState& b) {

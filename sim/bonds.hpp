@@ -71,8 +71,13 @@ struct BondModel {
     const double r2 = radius[k] * radius[k];
     return kPi * r2 * r2 / 2;
   }
-  // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau)
-  std::vector<double> knA, ksA, knI, ksJ, inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
+  // products the step uses (k_n A, k_s A, k_n I, k_s J, 1/A, R_B/I, R_B/J, 1/sigma, 1/tau). The
+  // four stiffnesses in single precision: read by every bond every step, they are a stream of
+  // the kernel's that a large stem draws from memory, and a stiffness is known to far less than
+  // 1e-7 of itself; the stress and strength products, which decide a break, stay double
+  // (benchmarks/2026-12-24-bond-outputs-float.md).
+  std::vector<float> knA, ksA, knI, ksJ;
+  std::vector<double> inv_area, rb_over_I, rb_over_J, inv_sigma_max, inv_tau_max;
   int size() const { return static_cast<int>(i.size()); }
   int add(int a, int b, const BondParams& p);
   // Room for n bonds in all (create_bonds counts them first): the arrays are then allocated once,
@@ -81,8 +86,9 @@ struct BondModel {
   void reserve(int n);
   // Viscous bond damping (0 = none): c = 2 zeta sqrt(k m*) on each of the four springs, with
   // m* and I* the reduced mass and inertia of the pair. Internal forces (action = reaction),
-  // so unlike local damping they never act on the specimen as a whole.
-  std::vector<double> c_n, c_t, c_tw, c_b;
+  // so unlike local damping they never act on the specimen as a whole. Single precision, as
+  // the stiffnesses.
+  std::vector<float> c_n, c_t, c_tw, c_b;
   void set_damping(double zeta, const ParticleModel& pm);
   // Per particle, the bonds it belongs to (CSR), for a race-free, deterministic force gather.
   // csr_bond[q] = b where the particle is the bond's i, ~b (negative) where it is its j.
@@ -128,9 +134,12 @@ struct BondState {
   // When each bond's stress ratio last rose past 1/2, s (-1: below 1/4 since, or never loaded);
   // empty unless the model's strengths depend on the loading rate.
   std::vector<double> load_start;
-  // Per-step outputs of the bond stage, gathered per particle afterwards.
-  BlockedVec3 force_j, torque_i, torque_j;
-  std::vector<float> sigma, tau;  // current stresses, Pa (for output)
+  // Per-step outputs of the bond stage, gathered per particle afterwards (into double sums).
+  // Single precision: they are written once and read once a step, the largest stream of a
+  // stem that does not fit the caches (a 24-byte vector is 12), and a bond's force is known to
+  // far better than 1e-7 of itself only in the state above, which stays double
+  // (benchmarks/2026-12-24-bond-outputs-float.md). -F_j is exactly the force on i either way.
+  BlockedVec3f force_j, torque_i, torque_j;
   void init(const BondModel& m, const ParticleState& s);
   int count_intact() const;
 };
@@ -151,6 +160,15 @@ int create_bonds(BondModel& bonds, const ParticleModel& pm, const ParticleState&
 void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, double dt,
                   std::int64_t step, double time, const ParticleModel& pm,
                   std::vector<BondBreakEvent>& events, const std::uint8_t* held = nullptr);
+// Bond k's stresses after the last step, Pa (for output; the kernel no longer writes them every
+// step): sigma = -F_n/A + |M_t| R_B / I (tension positive) and tau = |F_t|/A + |M_n| R_B / J, as
+// the kernel's break test has them, x (1 - D) for a damaged bond; from the stored state, in the
+// kernel's order of operations.
+struct BondStress {
+  double sigma, tau;
+};
+BondStress bond_stress(const BondModel& m, const BondState& b, int k);
+
 // Elastic energy stored in the intact bonds, J (a damaged bond: (1 - D) x its elastic energy,
 // but the whole of an elastic normal compression).
 double bond_energy(const BondModel& m, const BondState& b);

@@ -269,7 +269,7 @@ void H5Output::write_snapshot(const Simulation& s) {
   for (int k = 0; k < s.bond_model.size(); ++k)
     if (s.bonds.intact[k]) {
       bonds.insert(bonds.end(), {s.bond_model.i[k], s.bond_model.j[k]});
-      sigma.push_back(s.bonds.sigma[k]);
+      sigma.push_back(static_cast<float>(bond_stress(s.bond_model, s.bonds, k).sigma));
     }
   write_2d(g, "intact_bonds", H5T_NATIVE_INT32, bonds, 2, nullptr);
   write_1d(g, "intact_bond_sigma", H5T_NATIVE_FLOAT, sigma, "Pa");

@@ -54,10 +54,10 @@ void Simulation::apply_selective_mass_scaling() {
       const double mi = model.mass[i], mj = model.mass[j], Ii = model.inertia[i], Ij = model.inertia[j];
       const double tr = std::sqrt(reduced(mi * factor[i], mj * factor[j]) / reduced(mi, mj));
       const double ro = std::sqrt(reduced(Ii * factor[i], Ij * factor[j]) / reduced(Ii, Ij));
-      bond_model.c_n[b] *= tr;
-      bond_model.c_t[b] *= tr;
-      bond_model.c_tw[b] *= ro;
-      bond_model.c_b[b] *= ro;
+      bond_model.c_n[b] = static_cast<float>(bond_model.c_n[b] * tr);
+      bond_model.c_t[b] = static_cast<float>(bond_model.c_t[b] * tr);
+      bond_model.c_tw[b] = static_cast<float>(bond_model.c_tw[b] * ro);
+      bond_model.c_b[b] = static_cast<float>(bond_model.c_b[b] * ro);
     }
   for (int p = 0; p < n; ++p) {
     if (factor[p] == 1) continue;

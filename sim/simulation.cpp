@@ -113,7 +113,7 @@ void Simulation::apply_mass_scaling() {
     for (auto& c : clamps)
       for (double& d : c.damping) d *= root;
     for (auto* c : {&bond_model.c_n, &bond_model.c_t, &bond_model.c_tw, &bond_model.c_b})
-      for (double& d : *c) d *= root;
+      for (float& d : *c) d = static_cast<float>(d * root);
     true_mass_factor_ = 1 / s;
   }
   weight_gravity_ = settings.gravity * true_mass_factor_;

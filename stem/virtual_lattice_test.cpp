@@ -71,8 +71,10 @@ double relaxed_modulus(Piece& P, const Eigen::Matrix3d& eps, double scale, int r
   for (int k = 0; k < b.size(); ++k) {
     if (P.boundary[b.i[k]] && P.boundary[b.j[k]]) continue;
     const int f = static_cast<int>(grain_family(b.grain_angle[k]));
-    load.sigma[f] = std::max(load.sigma[f], static_cast<double>(P.s.bonds.sigma[k]) / stress);
-    load.tau[f] = std::max(load.tau[f], static_cast<double>(P.s.bonds.tau[k]) / stress);
+    // the stresses as the kernel wrote them before (in float), so the derived set keeps its bits
+    const sim::BondStress st = sim::bond_stress(b, P.s.bonds, k);
+    load.sigma[f] = std::max(load.sigma[f], static_cast<double>(static_cast<float>(st.sigma)) / stress);
+    load.tau[f] = std::max(load.tau[f], static_cast<double>(static_cast<float>(st.tau)) / stress);
   }
   return modulus;
 }

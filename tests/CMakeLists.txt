@@ -215,6 +215,13 @@ add_test(NAME regression.isotropic_compression_curve_is_unchanged
   COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/isotropic_compression.toml --threads 1 --out '${ISO_OUT}' >/dev/null && cmp '${ISO_OUT}/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve.csv'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The bond outputs, stiffnesses and dampers in single precision (sim/bonds.hpp) moved the stored
+# curve by round-off only: today's within 1e-6 of the peak of the one the all-double code wrote
+# (8.05e-9 when the change was made; tests/data/reference/README.md).
+add_test(NAME regression.isotropic_compression_curve_within_round_off_of_the_double_outputs
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run scenarios/tests/reduced/isotropic_compression.toml --threads 1 --out '${ISO_OUT}_vs_double' >/dev/null && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/check_curves_close.py' '${ISO_OUT}_vs_double/curve.csv' '${CMAKE_CURRENT_SOURCE_DIR}/data/reference/isotropic_reduced_compression_curve_double_outputs.csv' 1e-6"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # `stemcut run --parameters`: the wood scenario with the isotropic parameter file laid over it is the
 # isotropic scenario, byte for byte (the same stored curve as above).
 set(ISO_PAR_OUT ${PROJECT_BINARY_DIR}/test_out/isotropic_compression_by_parameters)

@@ -39,7 +39,8 @@ sim::BondParams params() { return {1e13, 4e12, 2e8, 1.5e8, 0.5e-3}; }
 // Runs until the bond breaks; returns the last stresses before the break and the event.
 sim::BondBreakEvent run_to_break(Pair& b, double& last_sigma, double& last_tau) {
   for (long k = 1; k < 10000000; ++k) {
-    const double s = b.bs.sigma[0], t = b.bs.tau[0];
+    const sim::BondStress st = sim::bond_stress(b.bm, b.bs, 0);
+    const double s = st.sigma, t = st.tau;
     if (b.step(k)) {
       last_sigma = s;
       last_tau = t;

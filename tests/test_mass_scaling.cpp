@@ -104,8 +104,10 @@ TEST_CASE("Selective mass scaling: the stiff link's spheres no longer set the st
   CHECK(r_scaled.chosen / r_plain.chosen == Approx(target / limits_before.of(3)).epsilon(1e-12));
   for (int p : {0, 1, 2, 5}) CHECK(scaled.s.model.mass[p] == m0[p]);  // bit for bit
   CHECK(scaled.s.true_mass(3) == Approx(m0[3]).epsilon(1e-15));
-  CHECK(damping_ratio(scaled.s, 3) == Approx(zeta0).epsilon(1e-12));
-  CHECK(damping_ratio(scaled.s, 2) == Approx(damping_ratio(plain.s, 2)).epsilon(1e-12));
+  // the dampers and stiffnesses are stored in single precision (sim/bonds.hpp): a ratio of
+  // them is kept to a few of its ulps, 1e-7
+  CHECK(damping_ratio(scaled.s, 3) == Approx(zeta0).epsilon(1e-6));
+  CHECK(damping_ratio(scaled.s, 2) == Approx(damping_ratio(plain.s, 2)).epsilon(1e-6));
   const sim::SelectiveScalingReport& rep = scaled.s.selective_scaling_report();
   CHECK(rep.listed == 3);
   CHECK(rep.scaled == 2);
