@@ -128,8 +128,8 @@ template <int W> struct FloatLanes;
 template <> struct FloatLanes<4> { using type = float __attribute__((vector_size(16))); };
 template <> struct FloatLanes<8> { using type = float __attribute__((vector_size(32))); };
 
-// The same from a per-bond array of floats (the stiffness and damper products), each widened
-// to double exactly.
+// Consecutive items k0 .. k0 + lanes - 1 of a per-bond array of floats (the stiffness and damper
+// products, sim/bonds.hpp), each widened to double exactly.
 template <class V> inline V load(const float* p, long k0) {
   if constexpr (kLanes<V> == 1) {
     return static_cast<double>(p[k0]);
