@@ -1,7 +1,8 @@
 // stemcut bench --scale: the engine's cost against the number of spheres. Stems of the default
 // scenario's packing (cells of ~1.66 mm^2, layers 1.02 mm apart, spheres of 0.5 mm) grown
 // by a factor c in diameter and length, about 1.7e3, 1.3e4, 1e5 and 1e6 spheres; each stepped
-// free (no rig: a rig sized for the 6 mm stem would not fit the others) on 1 and all threads.
+// free (no rig: a rig sized for the 6 mm stem would not fit the others) on 1 and all threads, the
+// four sizes' steps interleaved in rounds (below).
 // Prints ns per particle-step, memory per sphere (the anonymous resident set, the heap in use, and
 // apart the code paged in), and a forced neighbour rebuild's cost
 // and its share at one rebuild every 100 steps.
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <vector>
 #include <malloc.h>
 #include <unistd.h>
 
@@ -79,50 +81,76 @@ int cmd_bench_scale(const BenchArgs& a) {
   std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
   std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
               "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph");
-  for (const Size& z : sizes) {
-    stem::LabSetup setup = base;
-    if (z.rings > 0) {
-      setup.geometry.rings.clear();
-      int cells = 1;
-      for (int k = 1; k <= z.rings; ++k) {
-        setup.geometry.rings.push_back(6 * k);
-        cells += 6 * k;
+  // Per thread count, the four stems are built (and their memory measured) one after the other,
+  // then stepped in kRounds rounds, each round a share of every stem's steps in turn: a machine
+  // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
+  // size alike, and the ratio between sizes, the linear cost, is measured within each round
+  // rather than minutes apart. A stem's first steps of a round start from caches the others
+  // filled: some 1e6 particle-steps a round each, which that refill does not show in.
+  constexpr int kRounds = 5;
+  const int n_sizes = static_cast<int>(sizeof(sizes) / sizeof(sizes[0]));
+  for (int t : threads) {
+    struct Stem {
+      stem::LabRig rig;
+      int n = 0;
+      long steps = 0;
+      double bytes = 0, heap = 0, code = 0, wall = 0;
+    };
+    std::vector<Stem> stems(n_sizes);
+    for (int q = 0; q < n_sizes; ++q) {
+      const Size& z = sizes[q];
+      stem::LabSetup setup = base;
+      if (z.rings > 0) {
+        setup.geometry.rings.clear();
+        int cells = 1;
+        for (int k = 1; k <= z.rings; ++k) {
+          setup.geometry.rings.push_back(6 * k);
+          cells += 6 * k;
+        }
+        setup.geometry.diameter = 2 * std::sqrt(cells * cell_area / M_PI);
+        setup.geometry.length = base.geometry.length * z.scale;
       }
-      setup.geometry.diameter = 2 * std::sqrt(cells * cell_area / M_PI);
-      setup.geometry.length = base.geometry.length * z.scale;
-    }
-    for (int t : threads) {
       setup.solver.threads = t;
       malloc_trim(0);  // what the last configuration freed goes back first
       const Resident rss0 = resident_bytes();
       const double heap0 = heap_in_use_bytes();
-      stem::LabRig rig = stem::start_stem_rig(setup);
-      sim::Simulation& s = *rig.sim;
+      Stem& st = stems[q];
+      st.rig = stem::start_stem_rig(setup);
+      sim::Simulation& s = *st.rig.sim;
       s.prepare();
-      const int n = s.model.size();
-      // some 2e7 particle-steps per configuration, at least 20 steps
-      const long steps = std::max(20L, std::lround(2e7 / n));
-      for (long k = 0; k < std::max(2L, steps / 10); ++k) s.step();
+      st.n = s.model.size();
+      // some 2e7 particle-steps per configuration, at least 20 steps, in whole rounds
+      st.steps = std::max(20L, std::lround(2e7 / st.n)) / kRounds * kRounds;
+      for (long k = 0; k < std::max(2L, st.steps / 10); ++k) s.step();
       // the memory the stem holds: the anonymous resident set's growth (heap, stacks, the
       // allocator's slack); the file-backed growth apart (code paged in on first use: not per sphere)
       const Resident rss1 = resident_bytes();
-      const double bytes = (rss1.anonymous() - rss0.anonymous()) / n, heap = (heap_in_use_bytes() - heap0) / n;
-      const double code = (rss1.file - rss0.file) / n;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (long k = 0; k < steps; ++k) s.step();
-      const double wall = seconds_since(t0);
-      const double ns = wall / (static_cast<double>(steps) * n) * 1e9;
+      st.bytes = (rss1.anonymous() - rss0.anonymous()) / st.n;
+      st.heap = (heap_in_use_bytes() - heap0) / st.n;
+      st.code = (rss1.file - rss0.file) / st.n;
+    }
+    for (int r = 0; r < kRounds; ++r)
+      for (Stem& st : stems) {
+        sim::Simulation& s = *st.rig.sim;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (long k = 0; k < st.steps / kRounds; ++k) s.step();
+        st.wall += seconds_since(t0);
+      }
+    for (Stem& st : stems) {
+      sim::Simulation& s = *st.rig.sim;
+      const int n = st.n;
+      const double ns = st.wall / (static_cast<double>(st.steps) * n) * 1e9;
       const auto t1 = std::chrono::steady_clock::now();
       const int rebuilds = 3;
       for (int k = 0; k < rebuilds; ++k) s.force_rebuild();
       const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
       const double share = rebuild_ns / (rebuild_ns + 100 * ns);
-      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f\n", n, s.bond_model.size(), t, steps, wall,
-                  ns, bytes, heap, rebuild_ns, 100 * share, code);
+      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f\n", n, s.bond_model.size(), t, st.steps,
+                  st.wall, ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code);
       std::fflush(stdout);
       if (csv)
-        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f\n", n, s.bond_model.size(), t, steps, wall, ns, bytes,
-                     heap, rebuild_ns, share, code);
+        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f\n", n, s.bond_model.size(), t, st.steps, st.wall, ns,
+                     st.bytes, st.heap, rebuild_ns, share, st.code);
     }
   }
   if (csv) {
