@@ -86,7 +86,7 @@ int cmd_bench_scale(const BenchArgs& a) {
   // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
   // size alike, and the ratio between sizes, the linear cost, is measured within each round
   // rather than minutes apart. A stem's first steps of a round start from caches the others
-  // filled: some 1e6 particle-steps a round each, which that refill does not show in.
+  // filled: a refill of at most the cache's 32 MiB, against some 4e6 particle-steps a round each.
   constexpr int kRounds = 5;
   const int n_sizes = static_cast<int>(sizeof(sizes) / sizeof(sizes[0]));
   for (int t : threads) {
@@ -111,7 +111,7 @@ int cmd_bench_scale(const BenchArgs& a) {
         setup.geometry.length = base.geometry.length * z.scale;
       }
       setup.solver.threads = t;
-      malloc_trim(0);  // what the last configuration freed goes back first
+      malloc_trim(0);  // what the last thread count's stems freed goes back first
       const Resident rss0 = resident_bytes();
       const double heap0 = heap_in_use_bytes();
       Stem& st = stems[q];

@@ -63,6 +63,12 @@ TEST_CASE("Bond: an axial pull breaks when F/A reaches sigma_max", "[bond]") {
   CHECK(force_at_break / A == Approx(2e8).epsilon(0.005));
   CHECK(e.sigma == Approx(2e8).epsilon(0.005));
   CHECK(b.bs.intact[0] == 0);
+  // the stresses output takes from the stored state (sim::bond_stress) are the kernel's own, bit
+  // for bit: the breaking bond's state is the one its break test used, and a brittle bond has no
+  // damage to scale them by
+  const sim::BondStress st = sim::bond_stress(b.bm, b.bs, 0);
+  CHECK(st.sigma == e.sigma);
+  CHECK(st.tau == e.tau);
   // F = k_n A dx: the stretch at break is sigma_max / k_n
   CHECK((b.ps.x[1] - b.ps.x[0]).norm() - 1.02e-3 == Approx(2e8 / 1e13).epsilon(0.005));
   // a broken bond stays broken, whatever happens next
