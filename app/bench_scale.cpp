@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "app/commands.hpp"
+#include "sim/bond_kernel.hpp"
 #include "scenario/lab_scenario.hpp"
 #include "scenario/reader.hpp"
 #include "stem/lab_test.hpp"
@@ -66,6 +67,8 @@ int cmd_bench_scale(const BenchArgs& a) {
   const double cell_area = M_PI * base.geometry.diameter * base.geometry.diameter / 4 / default_cells;  // m^2
   // c = 1, 2, 3.9, 8.4: 17 c^2 cells per layer (1 + 3K(K+1) with K rings of 6k), 98 c layers
   const Size sizes[] = {{0, 1.0}, {4, 2.0}, {9, 3.9}, {20, 8.4}};
+  std::vector<long> prefetches = a.bond_prefetch;
+  if (prefetches.empty()) prefetches.push_back(0);
   std::vector<int> threads = a.threads;
   if (threads.empty()) {
     threads.push_back(1);
@@ -76,25 +79,26 @@ int cmd_bench_scale(const BenchArgs& a) {
     csv = std::fopen(a.out.c_str(), "w");
     if (!csv) throw sim::UserError("--out " + a.out + ": cannot write");
     std::fprintf(csv, "particles,bonds,threads,steps,wall_s,ns_per_particle_step,bytes_per_sphere,heap_bytes_per_sphere,rebuild_ns_per_particle,"
-                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere\n");
+                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere,bond_prefetch\n");
   }
   std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
-  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
-              "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph");
+  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
+              "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph", "prefetch");
   // Per thread count, the four stems are built (and their memory measured) one after the other,
   // then stepped in kRounds rounds, each round a share of every stem's steps in turn: a machine
   // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
   // size alike, and the ratio between sizes, the linear cost, is measured within each round
   // rather than minutes apart. A stem's first steps of a round start from caches the others
-  // filled: a refill of at most the cache's 32 MiB, against some 4e6 particle-steps a round each.
-  constexpr int kRounds = 5;
+  // filled: a refill of at most the cache's 32 MiB, against some 1e6 particle-steps a round each.
+  constexpr int kRounds = 20;
   const int n_sizes = static_cast<int>(sizeof(sizes) / sizeof(sizes[0]));
   for (int t : threads) {
     struct Stem {
       stem::LabRig rig;
       int n = 0;
       long steps = 0;
-      double bytes = 0, heap = 0, code = 0, wall = 0;
+      double bytes = 0, heap = 0, code = 0;
+      std::vector<double> wall;  // s, per prefetch setting
     };
     std::vector<Stem> stems(n_sizes);
     for (int q = 0; q < n_sizes; ++q) {
@@ -129,30 +133,41 @@ int cmd_bench_scale(const BenchArgs& a) {
       st.heap = (heap_in_use_bytes() - heap0) / st.n;
       st.code = (rss1.file - rss0.file) / st.n;
     }
+    // Several --bond-prefetch settings take turns within each round, their order turned by one
+    // each round: the same drift again, so that settings compare as sizes do.
+    const int n_settings = static_cast<int>(prefetches.size());
+    for (Stem& st : stems) st.wall.assign(n_settings, 0.0);
     for (int r = 0; r < kRounds; ++r)
-      for (Stem& st : stems) {
+      for (Stem& st : stems)
+        for (int v = 0; v < n_settings; ++v) {
+          const int d = (v + r) % n_settings;
+          sim::set_bond_prefetch(prefetches[d]);
+          sim::Simulation& s = *st.rig.sim;
+          const auto t0 = std::chrono::steady_clock::now();
+          for (long k = 0; k < st.steps / kRounds; ++k) s.step();
+          st.wall[d] += seconds_since(t0);
+        }
+    for (Stem& st : stems)
+      for (int d = 0; d < n_settings; ++d) {
+        sim::set_bond_prefetch(prefetches[d]);
         sim::Simulation& s = *st.rig.sim;
-        const auto t0 = std::chrono::steady_clock::now();
-        for (long k = 0; k < st.steps / kRounds; ++k) s.step();
-        st.wall += seconds_since(t0);
+        const int n = st.n;
+        const double ns = st.wall[d] / (static_cast<double>(st.steps) * n) * 1e9;
+        const auto t1 = std::chrono::steady_clock::now();
+        const int rebuilds = 3;
+        for (int k = 0; k < rebuilds; ++k) s.force_rebuild();
+        const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
+        const double share = rebuild_ns / (rebuild_ns + 100 * ns);
+        const long prefetch = sim::bond_prefetch_distance();  // bonds ahead (0: none)
+        std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f %9ld\n", n, s.bond_model.size(), t, st.steps,
+                    st.wall[d], ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code, prefetch);
+        std::fflush(stdout);
+        if (csv)
+          std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f,%ld\n", n, s.bond_model.size(), t, st.steps, st.wall[d], ns,
+                       st.bytes, st.heap, rebuild_ns, share, st.code, prefetch);
       }
-    for (Stem& st : stems) {
-      sim::Simulation& s = *st.rig.sim;
-      const int n = st.n;
-      const double ns = st.wall / (static_cast<double>(st.steps) * n) * 1e9;
-      const auto t1 = std::chrono::steady_clock::now();
-      const int rebuilds = 3;
-      for (int k = 0; k < rebuilds; ++k) s.force_rebuild();
-      const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
-      const double share = rebuild_ns / (rebuild_ns + 100 * ns);
-      std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f\n", n, s.bond_model.size(), t, st.steps,
-                  st.wall, ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code);
-      std::fflush(stdout);
-      if (csv)
-        std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f\n", n, s.bond_model.size(), t, st.steps, st.wall, ns,
-                     st.bytes, st.heap, rebuild_ns, share, st.code);
-    }
   }
+  sim::set_bond_prefetch(0);
   if (csv) {
     std::fclose(csv);
     std::printf("wrote %s\n", a.out.c_str());

@@ -123,25 +123,32 @@ int cmd_bench(const BenchArgs& a) {
   }
   std::vector<int> lanes = a.bond_lanes;
   if (lanes.empty()) lanes.push_back(sim::widest_bond_kernel_lanes());
+  std::vector<long> prefetches = a.bond_prefetch;
+  if (prefetches.empty()) prefetches.push_back(0);
   for (int l : lanes) {
-    sim::set_bond_kernel_lanes(l);
-    for (int t : threads) {
-      setup.solver.threads = t;
-      stem::LabRig rig = stem::build_rig(setup);
-      sim::Simulation& s = *rig.sim;
-      for (long k = 0; k < a.warmup; ++k) s.step();
-      const auto t0 = std::chrono::steady_clock::now();
-      for (long k = 0; k < a.steps; ++k) s.step();
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double ns = wall / (static_cast<double>(a.steps) * s.model.size()) * 1e9;
-      std::printf("%s threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f bond_lanes=%d\n",
-                  // "bending threads=..." as benchmarks/run_peer_comparison.sh parses it
-                  setup.kind == stem::LabTest::bending ? "bending" : stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
-                  wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9, l);
-      std::fflush(stdout);
+    for (long d : prefetches) {
+      sim::set_bond_kernel_lanes(l);
+      sim::set_bond_prefetch(d);
+      for (int t : threads) {
+        setup.solver.threads = t;
+        stem::LabRig rig = stem::build_rig(setup);
+        sim::Simulation& s = *rig.sim;
+        for (long k = 0; k < a.warmup; ++k) s.step();
+        const auto t0 = std::chrono::steady_clock::now();
+        for (long k = 0; k < a.steps; ++k) s.step();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double ns = wall / (static_cast<double>(a.steps) * s.model.size()) * 1e9;
+        std::printf("%s threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f bond_lanes=%d "
+                    "bond_prefetch=%ld\n",
+                    // "bending threads=..." as benchmarks/run_peer_comparison.sh parses it
+                    setup.kind == stem::LabTest::bending ? "bending" : stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
+                    wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9, l, sim::bond_prefetch_distance());
+        std::fflush(stdout);
+      }
     }
   }
   sim::set_bond_kernel_lanes(0);
+  sim::set_bond_prefetch(0);
   return 0;
 }
 

@@ -10,6 +10,9 @@ struct BenchArgs {
   long warmup = 200;
   std::vector<int> threads;
   std::vector<int> bond_lanes;  // bond kernel builds to run (1, 4, 8; default: the widest here)
+  // Bonds ahead the kernel prefetches, each value a configuration of its own (0 = none, the
+  // default: sim/bond_kernel.hpp); --scale interleaves them within its rounds.
+  std::vector<long> bond_prefetch;
   std::string scenario = "scenarios/bending.toml";
   bool scale = false;  // stems of 1.7e3 to 1e6 spheres (app/bench_scale.cpp)
   std::string out;     // --scale: the table as CSV

@@ -17,6 +17,7 @@
 
 #include "app/commands.hpp"
 #include "studies/studies.hpp"
+#include "sim/bond_kernel.hpp"
 #include "sim/types.hpp"
 
 int main(int argc, char** argv) {
@@ -111,6 +112,9 @@ int main(int argc, char** argv) {
   c_bench->add_option("--steps", bench.steps, "timed steps per configuration")->check(CLI::PositiveNumber);
   c_bench->add_option("--warmup", bench.warmup, "untimed steps first")->check(CLI::NonNegativeNumber);
   c_bench->add_option("--threads", bench.threads, "thread counts to run (default: 1 and all cores)");
+  c_bench->add_option("--bond-prefetch", bench.bond_prefetch,
+                      "bonds ahead the bond kernel prefetches, one configuration each: 0 = none (the default), or a multiple of 8 "
+                      "up to 4096; --scale interleaves them within its rounds");
   c_bench->add_option("--bond-lanes", bench.bond_lanes, "bond kernel builds to run: 1 (scalar), 4 (AVX2), 8 (AVX-512) (default: the widest this CPU has)");
   c_bench->add_option("--scenario", bench.scenario, "the stem and rig to step (default: scenarios/bending.toml, from the repository root)");
   c_bench->add_flag("--scale", bench.scale, "stems of about 1.7e3, 1.3e4, 1e5 and 1e6 spheres: ns per particle-step, memory per sphere, rebuild cost");
@@ -173,6 +177,8 @@ int main(int argc, char** argv) {
       if (bench.scale && (c_bench->count("--steps") > 0 || c_bench->count("--warmup") > 0))
         throw sim::UserError("bench --scale: --steps and --warmup do not apply (each size runs about 2e7 particle-steps)");
       if (!bench.scale && !bench.out.empty()) throw sim::UserError("bench --out: only with --scale");
+      for (long d : bench.bond_prefetch) sim::set_bond_prefetch(d);  // each value checked before any run
+      sim::set_bond_prefetch(0);
       return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);
     }
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);

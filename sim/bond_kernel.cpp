@@ -38,6 +38,19 @@ void set_bond_kernel_lanes(int lanes) {
 }
 
 namespace {
+std::atomic<long> g_prefetch{0};
+}
+
+long bond_prefetch_distance() { return g_prefetch.load(std::memory_order_relaxed); }
+
+void set_bond_prefetch(long distance) {
+  if (distance < 0 || distance > 4096 || distance % kBondVectorBlock != 0)
+    throw UserError("bond prefetch distance: " + std::to_string(distance) + " bonds (allowed: 0 = none, or a multiple of " +
+                    std::to_string(kBondVectorBlock) + " up to 4096)");
+  g_prefetch.store(distance, std::memory_order_relaxed);
+}
+
+namespace {
 
 struct BreakContext {
   const BondModel* m;
@@ -88,7 +101,8 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    b.fn.data(), b.mn.data(), b.ft.data(), b.mt.data(), b.n.data(),
                    b.force_j.data(), b.torque_i.data(), b.torque_j.data(),
                    b.intact.data(), held, dt, m.tan_friction, m.crush_plateau,
-                   nullptr, time, m.rate_sensitivity, m.rate_reference_time, m.rate_max_factor};
+                   nullptr, time, m.rate_sensitivity, m.rate_reference_time, m.rate_max_factor,
+                   bond_prefetch_distance(), m.size()};
   if (m.rate_dependent()) {
     // BondState::init sizes it; a model given the law after init must size it too (no
     // allocation while stepping)

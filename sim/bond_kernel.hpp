@@ -39,7 +39,20 @@ struct BondKernelArgs {
   // The rate law (BondModel::rate_*): null when off; else the time at the step's end, s.
   double* load_start;
   double time, rate_beta, rate_tref, rate_gmax;
+  long prefetch;  // bonds ahead to prefetch (a multiple of kBondVectorBlock), 0 = none
+  long count;     // the model's bonds (no prefetch past them)
 };
+
+// Software prefetch of the bond arrays (off unless set). The kernel streams some 25 arrays a
+// step (the model's products, the state read and written back, the outputs), more streams at
+// once than a hardware prefetcher may follow; with a distance set, each block of 8 bonds asks for
+// the lines of the block that many bonds ahead in every array. Prefetches change no result. Off
+// by default: on this project's shared machine it shortened the large stems' step by 16-28 % in
+// one spell and by nothing (0 to +12 %) in another, the same day
+// (benchmarks/2026-12-24-bond-prefetch.md); `stemcut bench --bond-prefetch 0 128` measures it.
+// The distance in bonds: 0 (none) or a multiple of kBondVectorBlock up to 4096 (else UserError).
+long bond_prefetch_distance();
+void set_bond_prefetch(long distance);
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it
 // broken and zeroed its forces). The caller turns it into a BondBreakEvent.

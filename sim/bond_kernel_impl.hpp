@@ -179,9 +179,35 @@ template <class V> inline V3<V> turn_with_bond(V3<V> h, const V3<V>& theta, cons
   return h - dot(h, n_new) * n_new;
 }
 
+// The cache lines of the block of bonds a.prefetch ahead of k0 (a block's first bond), of every
+// array the kernel reads or writes (sim/bond_kernel.hpp, set_bond_prefetch). The blocked
+// vectors of that block start at 3 f and span three runs of 8 items.
+inline void prefetch_block(const BondKernelArgs& a, long k0) {
+  const long f = k0 + a.prefetch;
+  if (f >= a.count) return;
+  const auto read = [](const void* p) { __builtin_prefetch(p, 0); };
+  const auto write = [](const void* p) { __builtin_prefetch(p, 1); };
+  read(a.bi + f); read(a.bj + f); write(a.intact + f);
+  if (a.held) read(a.held + f);
+  read(a.knA + f); read(a.ksA + f); read(a.knI + f); read(a.ksJ + f);
+  read(a.inv_area + f); read(a.rb_I + f); read(a.rb_J + f); read(a.inv_smax + f); read(a.inv_tmax + f);
+  if (a.c_n) { read(a.c_n + f); read(a.c_t + f); read(a.c_tw + f); read(a.c_b + f); }
+  if (a.inv_scmax) read(a.inv_scmax + f);
+  if (a.lambda) { read(a.lambda + f); write(a.damage + f); }
+  if (a.load_start) write(a.load_start + f);
+  write(a.fn + f); write(a.mn + f);
+  for (long c = 0; c < 3 * kBondVectorBlock; c += kBondVectorBlock) {
+    write(a.ft + 3 * f + c); write(a.mt + 3 * f + c); write(a.nv + 3 * f + c);
+  }
+  for (long c = 0; c < 3 * kBondVectorBlock; c += 2 * kBondVectorBlock) {  // floats: 16 to a line
+    write(a.force_j + 3 * f + c); write(a.torque_i + 3 * f + c); write(a.torque_j + 3 * f + c);
+  }
+}
+
 // The bonds k0 .. k0 + lanes - 1 for one step (docs/physics.md, "Parallel bonds").
 template <class V> inline void bond_block(const BondKernelArgs& a, long k0, const BondBreakSink& sink) {
   constexpr int W = kLanes<V>;
+  if (a.prefetch && k0 % kBondVectorBlock == 0) prefetch_block(a, k0);
   unsigned live = 0;
   for (int l = 0; l < W; ++l)
     live |= static_cast<unsigned>(a.intact[k0 + l] != 0 && !(a.held && a.held[k0 + l])) << l;

@@ -1,7 +1,7 @@
 // The bond kernel's builds (sim/bond_kernel.hpp): scalar, AVX2 and AVX-512, each on 1 and 2
-// threads, step the same bonded block through the same motion and must agree bit for bit: every
-// force, moment, stress, damage and break event. The motion is strong enough that bonds soften
-// and break, so every branch of the kernel is in the comparison.
+// threads and with its software prefetch, step the same bonded block through the same motion and
+// must agree bit for bit: every force, moment, stress, damage and break event. The motion is
+// strong enough that bonds soften and break, so every branch of the kernel is in the comparison.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -77,8 +77,9 @@ void impose_motion(Block& b, long step) {
   }
 }
 
-void run(Block& b, int lanes, int threads, long steps) {
+void run(Block& b, int lanes, int threads, long steps, long prefetch = 0) {
   sim::set_bond_kernel_lanes(lanes);
+  sim::set_bond_prefetch(prefetch);
   const int threads_before = omp_get_max_threads();
   omp_set_num_threads(threads);
   const double dt = 1e-7;
@@ -90,6 +91,7 @@ void run(Block& b, int lanes, int threads, long steps) {
     b.events.insert(b.events.end(), ev.begin(), ev.end());
   }
   sim::set_bond_kernel_lanes(0);
+  sim::set_bond_prefetch(0);
   omp_set_num_threads(threads_before);
 }
 
@@ -120,7 +122,7 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 }
 }  // namespace
 
-TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
+TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds, with and without prefetch, agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
   const long steps = 1000;
   // the plain kernel, with the friction term of the shear strength, and with crushing at a plateau
   // and with strengths that rise with the loading rate
@@ -161,8 +163,11 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
     }
     for (int t : {1, 2}) {
       if (l == 1 && t == 1) continue;
+      // with the kernel's software prefetch (sim/bond_kernel.hpp) at two distances; the
+      // reference runs without
+      const long prefetch = t == 1 ? sim::kBondVectorBlock : 128;
       Block b = make_block(tan_phi, plateau, rate);
-      run(b, l, t, steps);
+      run(b, l, t, steps, prefetch);
       CHECK(same_bits(b.bs.load_start, ref.bs.load_start));
       INFO("lanes " << l << ", threads " << t);
       CHECK(same_bits(b.bs.fn, ref.bs.fn));
@@ -178,6 +183,17 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds agree bit for bit on 1 a
       CHECK(same_events(b.events, ref.events));
     }
   }
+}
+
+TEST_CASE("Bond kernel: the prefetch is off unless set, and a bad distance is one clear error", "[bond][kernel]") {
+  CHECK(sim::bond_prefetch_distance() == 0);
+  CHECK_THROWS_WITH(sim::set_bond_prefetch(12), Catch::Contains("a multiple of 8"));
+  CHECK_THROWS_WITH(sim::set_bond_prefetch(8192), Catch::Contains("up to 4096"));
+  CHECK_THROWS_WITH(sim::set_bond_prefetch(-8), Catch::Contains("0 = none"));
+  sim::set_bond_prefetch(128);
+  CHECK(sim::bond_prefetch_distance() == 128);
+  sim::set_bond_prefetch(0);
+  CHECK(sim::bond_prefetch_distance() == 0);
 }
 
 TEST_CASE("Bond kernel: a build the CPU lacks or an unknown width is one clear error", "[bond][kernel]") {
