@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Log-log plot of `stemcut bench --scale --out CSV`: ns per particle-step and bytes per sphere
-against the number of spheres, one line per thread count.
+against the number of spheres, one line per thread count (and per `--bond-prefetch` setting where
+the CSV has several; CSVs from before the `bond_prefetch` column read as 0).
 
 Usage: plot_scale.py SCALE.csv OUT.png"""
 import csv
@@ -17,11 +18,19 @@ def main():
     if not rows:
         sys.exit(f"plot_scale.py: {sys.argv[1]}: no rows")
     fig, (ax, am) = plt.subplots(1, 2, figsize=(10, 4))
+    def prefetch(r):
+        return int(r.get("bond_prefetch") or 0)
+
+    settings = sorted({prefetch(r) for r in rows})
     for t in sorted({int(r["threads"]) for r in rows}):
-        sel = [r for r in rows if int(r["threads"]) == t]
-        n = [int(r["particles"]) for r in sel]
-        ax.loglog(n, [float(r["ns_per_particle_step"]) for r in sel], "o-", label=f"{t} thread{'s' if t > 1 else ''}")
-        am.semilogx(n, [float(r["bytes_per_sphere"]) for r in sel], "o-", label=f"{t} thread{'s' if t > 1 else ''}")
+        for d in settings:
+            sel = [r for r in rows if int(r["threads"]) == t and prefetch(r) == d]
+            if not sel:
+                continue
+            n = [int(r["particles"]) for r in sel]
+            label = f"{t} thread{'s' if t > 1 else ''}" + (f", prefetch {d}" if len(settings) > 1 else "")
+            ax.loglog(n, [float(r["ns_per_particle_step"]) for r in sel], "o-", label=label)
+            am.semilogx(n, [float(r["bytes_per_sphere"]) for r in sel], "o-", label=label)
     ax.set_xlabel("spheres")
     ax.set_ylabel("ns per particle-step")
     ax.set_title("cost per sphere and step (flat = linear cost)")
