@@ -47,8 +47,8 @@ struct BondKernelArgs {
 // step (the model's products, the state read and written back, the outputs), more streams at
 // once than a hardware prefetcher may follow; with a distance set, each block of 8 bonds asks for
 // the lines of the block that many bonds ahead in every array. Prefetches change no result. Off
-// by default: on this project's shared machine it shortened the large stems' step by 16-28 % in
-// one spell and by nothing (0 to +12 %) in another, the same day
+// by default: on this project's shared machine it shortened the large stems' step by 16-31 % in
+// one spell and by about nothing (-13 to +12 %) in another, the same day
 // (benchmarks/2026-12-24-bond-prefetch.md); `stemcut bench --bond-prefetch 0 128` measures it.
 // The distance in bonds: 0 (none) or a multiple of kBondVectorBlock up to 4096 (else UserError).
 long bond_prefetch_distance();
