@@ -177,8 +177,7 @@ int main(int argc, char** argv) {
       if (bench.scale && (c_bench->count("--steps") > 0 || c_bench->count("--warmup") > 0))
         throw sim::UserError("bench --scale: --steps and --warmup do not apply (each size runs about 2e7 particle-steps)");
       if (!bench.scale && !bench.out.empty()) throw sim::UserError("bench --out: only with --scale");
-      for (long d : bench.bond_prefetch) sim::set_bond_prefetch(d);  // each value checked before any run
-      sim::set_bond_prefetch(0);
+      for (long d : bench.bond_prefetch) sim::check_bond_prefetch(d);  // each value checked before any run
       return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);
     }
     if (*c_cyl) return app::cmd_mesh_cylinder(mesh);

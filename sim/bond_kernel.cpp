@@ -43,10 +43,14 @@ std::atomic<long> g_prefetch{0};
 
 long bond_prefetch_distance() { return g_prefetch.load(std::memory_order_relaxed); }
 
-void set_bond_prefetch(long distance) {
+void check_bond_prefetch(long distance) {
   if (distance < 0 || distance > 4096 || distance % kBondVectorBlock != 0)
     throw UserError("bond prefetch distance: " + std::to_string(distance) + " bonds (allowed: 0 = none, or a multiple of " +
                     std::to_string(kBondVectorBlock) + " up to 4096)");
+}
+
+void set_bond_prefetch(long distance) {
+  check_bond_prefetch(distance);
   g_prefetch.store(distance, std::memory_order_relaxed);
 }
 

@@ -50,8 +50,10 @@ struct BondKernelArgs {
 // by default: on this project's shared machine it shortened the large stems' step by 16-31 % in
 // one spell and by about nothing (-13 to +12 %) in another, the same day
 // (benchmarks/2026-12-24-bond-prefetch.md); `stemcut bench --bond-prefetch 0 128` measures it.
-// The distance in bonds: 0 (none) or a multiple of kBondVectorBlock up to 4096 (else UserError).
+// The distance in bonds: 0 (none) or a multiple of kBondVectorBlock up to 4096 (else UserError;
+// check_bond_prefetch throws the same error without setting anything).
 long bond_prefetch_distance();
+void check_bond_prefetch(long distance);
 void set_bond_prefetch(long distance);
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it

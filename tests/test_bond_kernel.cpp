@@ -194,6 +194,10 @@ TEST_CASE("Bond kernel: the prefetch is off unless set, and a bad distance is on
   CHECK(sim::bond_prefetch_distance() == 128);
   sim::set_bond_prefetch(0);
   CHECK(sim::bond_prefetch_distance() == 0);
+  // the check alone sets nothing
+  CHECK_THROWS_WITH(sim::check_bond_prefetch(12), Catch::Contains("a multiple of 8"));
+  CHECK_NOTHROW(sim::check_bond_prefetch(64));
+  CHECK(sim::bond_prefetch_distance() == 0);
 }
 
 TEST_CASE("Bond kernel: a build the CPU lacks or an unknown width is one clear error", "[bond][kernel]") {
