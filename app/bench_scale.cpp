@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <vector>
 #include <malloc.h>
 #include <unistd.h>
@@ -67,8 +68,7 @@ int cmd_bench_scale(const BenchArgs& a) {
   const double cell_area = M_PI * base.geometry.diameter * base.geometry.diameter / 4 / default_cells;  // m^2
   // c = 1, 2, 3.9, 8.4: 17 c^2 cells per layer (1 + 3K(K+1) with K rings of 6k), 98 c layers
   const Size sizes[] = {{0, 1.0}, {4, 2.0}, {9, 3.9}, {20, 8.4}};
-  std::vector<long> prefetches = a.bond_prefetch;
-  if (prefetches.empty()) prefetches.push_back(0);
+  const std::vector<BondKernelSetting> settings = bond_kernel_settings(a);
   std::vector<int> threads = a.threads;
   if (threads.empty()) {
     threads.push_back(1);
@@ -79,11 +79,12 @@ int cmd_bench_scale(const BenchArgs& a) {
     csv = std::fopen(a.out.c_str(), "w");
     if (!csv) throw sim::UserError("--out " + a.out + ": cannot write");
     std::fprintf(csv, "particles,bonds,threads,steps,wall_s,ns_per_particle_step,bytes_per_sphere,heap_bytes_per_sphere,rebuild_ns_per_particle,"
-                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere,bond_prefetch\n");
+                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere,bond_prefetch,bond_stores,bond_outputs_streamed\n");
   }
   std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
-  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
-              "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph", "prefetch");
+  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s %20s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
+              "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph", "prefetch",
+              "output stores");
   // Per thread count, the four stems are built (and their memory measured) one after the other,
   // then stepped in kRounds rounds, each round a share of every stem's steps in turn: a machine
   // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
@@ -133,15 +134,16 @@ int cmd_bench_scale(const BenchArgs& a) {
       st.heap = (heap_in_use_bytes() - heap0) / st.n;
       st.code = (rss1.file - rss0.file) / st.n;
     }
-    // Several --bond-prefetch settings take turns within each round, their order turned by one
-    // each round: the same drift again, so that settings compare as sizes do.
-    const int n_settings = static_cast<int>(prefetches.size());
+    // Several kernel settings (--bond-prefetch x --bond-stores) take turns within each round,
+    // their order turned by one each round: the same drift again, so that settings compare as
+    // sizes do.
+    const int n_settings = static_cast<int>(settings.size());
     for (Stem& st : stems) st.wall.assign(n_settings, 0.0);
     for (int r = 0; r < kRounds; ++r)
       for (Stem& st : stems)
         for (int v = 0; v < n_settings; ++v) {
           const int d = (v + r) % n_settings;
-          sim::set_bond_prefetch(prefetches[d]);
+          settings[d].apply();
           sim::Simulation& s = *st.rig.sim;
           const auto t0 = std::chrono::steady_clock::now();
           for (long k = 0; k < st.steps / kRounds; ++k) s.step();
@@ -149,7 +151,7 @@ int cmd_bench_scale(const BenchArgs& a) {
         }
     for (Stem& st : stems)
       for (int d = 0; d < n_settings; ++d) {
-        sim::set_bond_prefetch(prefetches[d]);
+        settings[d].apply();
         sim::Simulation& s = *st.rig.sim;
         const int n = st.n;
         const double ns = st.wall[d] / (static_cast<double>(st.steps) * n) * 1e9;
@@ -159,15 +161,18 @@ int cmd_bench_scale(const BenchArgs& a) {
         const double rebuild_ns = seconds_since(t1) / rebuilds / n * 1e9;
         const double share = rebuild_ns / (rebuild_ns + 100 * ns);
         const long prefetch = sim::bond_prefetch_distance();  // bonds ahead (0: none)
-        std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f %9ld\n", n, s.bond_model.size(), t, st.steps,
-                    st.wall[d], ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code, prefetch);
+        const char* stores = sim::bond_output_stores_name(settings[d].stores);
+        const bool streamed = sim::streams_bond_outputs(s.bond_model.size());
+        const std::string stores_col = std::string(stores) + (streamed ? " (streamed)" : " (cached)");
+        std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f %9ld %20s\n", n, s.bond_model.size(), t,
+                    st.steps, st.wall[d], ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code, prefetch, stores_col.c_str());
         std::fflush(stdout);
         if (csv)
-          std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f,%ld\n", n, s.bond_model.size(), t, st.steps, st.wall[d], ns,
-                       st.bytes, st.heap, rebuild_ns, share, st.code, prefetch);
+          std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f,%ld,%s,%d\n", n, s.bond_model.size(), t, st.steps,
+                       st.wall[d], ns, st.bytes, st.heap, rebuild_ns, share, st.code, prefetch, stores, streamed ? 1 : 0);
       }
   }
-  sim::set_bond_prefetch(0);
+  BondKernelSetting{}.apply();
   if (csv) {
     std::fclose(csv);
     std::printf("wrote %s\n", a.out.c_str());

@@ -110,6 +110,23 @@ int cmd_mesh_bench(const BenchMeshArgs& a) {
   return 0;
 }
 
+void BondKernelSetting::apply() const {
+  sim::set_bond_prefetch(prefetch);
+  sim::set_bond_output_stores(stores);
+}
+
+std::vector<BondKernelSetting> bond_kernel_settings(const BenchArgs& a) {
+  std::vector<long> prefetches = a.bond_prefetch;
+  if (prefetches.empty()) prefetches.push_back(0);
+  std::vector<sim::BondOutputStores> stores;
+  for (const std::string& m : a.bond_stores) stores.push_back(sim::parse_bond_output_stores(m));
+  if (stores.empty()) stores.push_back(sim::BondOutputStores::automatic);
+  std::vector<BondKernelSetting> settings;
+  for (long d : prefetches)
+    for (sim::BondOutputStores m : stores) settings.push_back({d, m});
+  return settings;
+}
+
 int cmd_bench(const BenchArgs& a) {
   // The fixed workload: the default stem of scenarios/bending.toml (1,666 bonded spheres)
   // with its supports and indenter, stepped a fixed number of times.
@@ -123,12 +140,12 @@ int cmd_bench(const BenchArgs& a) {
   }
   std::vector<int> lanes = a.bond_lanes;
   if (lanes.empty()) lanes.push_back(sim::widest_bond_kernel_lanes());
-  std::vector<long> prefetches = a.bond_prefetch;
-  if (prefetches.empty()) prefetches.push_back(0);
+  const std::vector<BondKernelSetting> settings = bond_kernel_settings(a);
   for (int l : lanes) {
-    for (long d : prefetches) {
+    for (const BondKernelSetting& k : settings) {
       sim::set_bond_kernel_lanes(l);
-      sim::set_bond_prefetch(d);
+      k.apply();
+      const sim::BondOutputStores st = k.stores;
       for (int t : threads) {
         setup.solver.threads = t;
         stem::LabRig rig = stem::build_rig(setup);
@@ -139,16 +156,17 @@ int cmd_bench(const BenchArgs& a) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double ns = wall / (static_cast<double>(a.steps) * s.model.size()) * 1e9;
         std::printf("%s threads=%d particles=%d bonds=%d steps=%ld wall_s=%.3f ns_per_particle_step=%.1f ns_per_bond_step=%.1f bond_lanes=%d "
-                    "bond_prefetch=%ld\n",
+                    "bond_prefetch=%ld bond_stores=%s%s\n",
                     // "bending threads=..." as benchmarks/run_peer_comparison.sh parses it
                     setup.kind == stem::LabTest::bending ? "bending" : stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
-                    wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9, l, sim::bond_prefetch_distance());
+                    wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9, l, sim::bond_prefetch_distance(),
+                    sim::bond_output_stores_name(st), sim::streams_bond_outputs(s.bond_model.size()) ? "(streamed)" : "(cached)");
         std::fflush(stdout);
       }
     }
   }
   sim::set_bond_kernel_lanes(0);
-  sim::set_bond_prefetch(0);
+  BondKernelSetting{}.apply();
   return 0;
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/bond_kernel.hpp"
+
 namespace app {
 struct BenchArgs {
   long steps = 20000;
@@ -13,10 +15,21 @@ struct BenchArgs {
   // Bonds ahead the kernel prefetches, each value a configuration of its own (0 = none, the
   // default: sim/bond_kernel.hpp); --scale interleaves them within its rounds.
   std::vector<long> bond_prefetch;
+  // How the kernel writes its outputs ("automatic", "cached", "streamed": sim/bond_kernel.hpp),
+  // each a configuration of its own, with every prefetch distance; default: automatic.
+  std::vector<std::string> bond_stores;
   std::string scenario = "scenarios/bending.toml";
   bool scale = false;  // stems of 1.7e3 to 1e6 spheres (app/bench_scale.cpp)
   std::string out;     // --scale: the table as CSV
 };
+// One configuration of the bond kernel's memory options that the bench runs: the defaults when
+// built plain; bond_kernel_settings lists every --bond-prefetch with every --bond-stores.
+struct BondKernelSetting {
+  long prefetch = 0;
+  sim::BondOutputStores stores = sim::BondOutputStores::automatic;
+  void apply() const;
+};
+std::vector<BondKernelSetting> bond_kernel_settings(const BenchArgs& a);
 int cmd_bench(const BenchArgs& a);
 int cmd_bench_scale(const BenchArgs& a);
 struct MeshArgs {

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Log-log plot of `stemcut bench --scale --out CSV`: ns per particle-step and bytes per sphere
-against the number of spheres, one line per thread count (and per `--bond-prefetch` setting where
-the CSV has several; CSVs from before the `bond_prefetch` column read as 0).
+against the number of spheres, one line per thread count (and per `--bond-prefetch` and
+`--bond-stores` setting where the CSV has several; CSVs from before the `bond_prefetch` column read
+as 0, from before `bond_stores` as "cached").
 
 Usage: plot_scale.py SCALE.csv OUT.png"""
 import csv
@@ -18,17 +19,23 @@ def main():
     if not rows:
         sys.exit(f"plot_scale.py: {sys.argv[1]}: no rows")
     fig, (ax, am) = plt.subplots(1, 2, figsize=(10, 4))
-    def prefetch(r):
-        return int(r.get("bond_prefetch") or 0)
+    def setting(r):
+        return int(r.get("bond_prefetch") or 0), r.get("bond_stores") or "cached"
 
-    settings = sorted({prefetch(r) for r in rows})
+    settings = sorted({setting(r) for r in rows})
+    prefetches = {d for d, _ in settings}
+    stores = {m for _, m in settings}
     for t in sorted({int(r["threads"]) for r in rows}):
-        for d in settings:
-            sel = [r for r in rows if int(r["threads"]) == t and prefetch(r) == d]
+        for d, m in settings:
+            sel = [r for r in rows if int(r["threads"]) == t and setting(r) == (d, m)]
             if not sel:
                 continue
             n = [int(r["particles"]) for r in sel]
-            label = f"{t} thread{'s' if t > 1 else ''}" + (f", prefetch {d}" if len(settings) > 1 else "")
+            label = f"{t} thread{'s' if t > 1 else ''}"
+            if len(prefetches) > 1:
+                label += f", prefetch {d}"
+            if len(stores) > 1:
+                label += f", {m} outputs"
             ax.loglog(n, [float(r["ns_per_particle_step"]) for r in sel], "o-", label=label)
             am.semilogx(n, [float(r["bytes_per_sphere"]) for r in sel], "o-", label=label)
     ax.set_xlabel("spheres")

@@ -8,12 +8,27 @@
 //
 // Item k's component c is at block_index(k, c); the kernel files compute the same index from
 // the raw data() (sim/bond_kernel_impl.hpp, with the block of sim/bond_kernel.hpp).
+#include <cstddef>
+#include <new>
 #include <vector>
 
 #include "sim/bond_kernel.hpp"
 #include "sim/types.hpp"
 
 namespace sim {
+
+// Storage on 64-byte lines: a block's component (8 doubles, or 8 floats) then starts on a 32-byte
+// boundary, as the kernel's non-temporal stores of the outputs need.
+template <class T> struct LineAlignedAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  LineAlignedAllocator() = default;
+  template <class U> LineAlignedAllocator(const LineAlignedAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  template <class U> bool operator==(const LineAlignedAllocator<U>&) const { return true; }
+  template <class U> bool operator!=(const LineAlignedAllocator<U>&) const { return false; }
+};
 
 template <class T> class BlockedVec3Of {
  public:
@@ -55,7 +70,7 @@ template <class T> class BlockedVec3Of {
   const T* data() const { return d_.data(); }
 
  private:
-  std::vector<T> d_;  // padded to whole blocks (the padding stays zero)
+  std::vector<T, LineAlignedAllocator<T>> d_;  // padded to whole blocks (the padding stays zero)
   long n_ = 0;
 };
 

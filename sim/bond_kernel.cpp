@@ -2,6 +2,7 @@
 // what the CPU has, and the break events.
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "sim/bond_kernel_impl.hpp"
@@ -39,6 +40,7 @@ void set_bond_kernel_lanes(int lanes) {
 
 namespace {
 std::atomic<long> g_prefetch{0};
+std::atomic<BondOutputStores> g_output_stores{BondOutputStores::automatic};
 }
 
 long bond_prefetch_distance() { return g_prefetch.load(std::memory_order_relaxed); }
@@ -47,6 +49,33 @@ void check_bond_prefetch(long distance) {
   if (distance < 0 || distance > 4096 || distance % kBondVectorBlock != 0)
     throw UserError("bond prefetch distance: " + std::to_string(distance) + " bonds (allowed: 0 = none, or a multiple of " +
                     std::to_string(kBondVectorBlock) + " up to 4096)");
+}
+
+BondOutputStores bond_output_stores() { return g_output_stores.load(std::memory_order_relaxed); }
+void set_bond_output_stores(BondOutputStores mode) { g_output_stores.store(mode, std::memory_order_relaxed); }
+
+bool streams_bond_outputs(long bonds) {
+  switch (bond_output_stores()) {
+    case BondOutputStores::cached: return false;
+    case BondOutputStores::streamed: return true;
+    case BondOutputStores::automatic: break;
+  }
+  return bonds >= kStreamedOutputsFromBonds;
+}
+
+const char* bond_output_stores_name(BondOutputStores mode) {
+  switch (mode) {
+    case BondOutputStores::cached: return "cached";
+    case BondOutputStores::streamed: return "streamed";
+    case BondOutputStores::automatic: break;
+  }
+  return "automatic";
+}
+
+BondOutputStores parse_bond_output_stores(const std::string& name) {
+  for (BondOutputStores m : {BondOutputStores::automatic, BondOutputStores::cached, BondOutputStores::streamed})
+    if (name == bond_output_stores_name(m)) return m;
+  throw UserError("bond output stores: \"" + name + "\" (allowed: automatic, cached, streamed)");
 }
 
 void set_bond_prefetch(long distance) {
@@ -106,7 +135,10 @@ void update_bonds(const BondModel& m, BondState& b, const ParticleState& s, doub
                    b.force_j.data(), b.torque_i.data(), b.torque_j.data(),
                    b.intact.data(), held, dt, m.tan_friction, m.crush_plateau,
                    nullptr, time, m.rate_sensitivity, m.rate_reference_time, m.rate_max_factor,
-                   bond_prefetch_distance(), m.size()};
+                   bond_prefetch_distance(), m.size(), streams_bond_outputs(m.size())};
+  if (a.stream_outputs && (reinterpret_cast<std::uintptr_t>(a.force_j) | reinterpret_cast<std::uintptr_t>(a.torque_i) |
+                           reinterpret_cast<std::uintptr_t>(a.torque_j)) % 32 != 0)
+    throw std::logic_error("update_bonds: the bond outputs are not 32-byte aligned for streamed stores");
   if (m.rate_dependent()) {
     // BondState::init sizes it; a model given the law after init must size it too (no
     // allocation while stepping)

@@ -8,6 +8,7 @@
 // The kernel files see only plain arrays, not Eigen or the standard library, so that no inline
 // function compiled for AVX in one of them can be picked by the linker for the scalar build.
 #include <cstdint>
+#include <string>
 
 namespace sim {
 
@@ -41,6 +42,7 @@ struct BondKernelArgs {
   double time, rate_beta, rate_tref, rate_gmax;
   long prefetch;  // bonds ahead to prefetch (a multiple of kBondVectorBlock), 0 = none
   long count;     // the model's bonds (no prefetch past them)
+  bool stream_outputs;  // the outputs written past the caches (non-temporal stores; 32-byte aligned)
 };
 
 // Software prefetch of the bond arrays (off unless set). The kernel streams some 25 arrays a
@@ -55,6 +57,24 @@ struct BondKernelArgs {
 long bond_prefetch_distance();
 void check_bond_prefetch(long distance);
 void set_bond_prefetch(long distance);
+
+// How the kernel writes its per-step outputs (force on j, torques on i and j, 36 B a bond): into
+// the caches (`cached`), or past them with non-temporal stores (`streamed`), which spare the read
+// of each output line that an ordinary store makes first. Streamed outputs reach the gather from
+// memory, so they pay only where the bond arrays do not fit the caches anyway: `automatic` (the
+// default) streams from kStreamedOutputsFromBonds bonds on (some 48 MB of bond arrays, above
+// this project's 32 MiB L3). Measured (benchmarks/2026-12-25-bond-output-stores.md): -3 to -8 % on
+// the 1e5- and 1e6-sphere stems, +3 to +6 % on the 1,666-sphere one. The scalar build always
+// writes cached. No result changes: the same values are stored either way.
+enum class BondOutputStores { automatic, cached, streamed };
+constexpr long kStreamedOutputsFromBonds = 131072;
+BondOutputStores bond_output_stores();
+void set_bond_output_stores(BondOutputStores mode);
+// Whether a model of this many bonds gets streamed outputs under the current mode.
+bool streams_bond_outputs(long bonds);
+// "automatic", "cached", "streamed"; and back (UserError naming the allowed values).
+const char* bond_output_stores_name(BondOutputStores mode);
+BondOutputStores parse_bond_output_stores(const std::string& name);
 
 // What a bond that broke this step reports (stresses at break, Pa; the kernel has set it
 // broken and zeroed its forces). The caller turns it into a BondBreakEvent.

@@ -142,8 +142,9 @@ template <class V> inline V load(const float* p, long k0) {
 }
 
 // Items k0 .. k0 + lanes - 1 of a blocked per-bond vector array of floats (the outputs), each
-// component rounded to the nearest float.
-template <class V> inline void store3b_float(float* p, long k0, const V3<V>& a) {
+// component rounded to the nearest float; with `stream`, by non-temporal stores (the vector
+// builds; BondOutputStores in sim/bond_kernel.hpp).
+template <class V> inline void store3b_float(float* p, long k0, const V3<V>& a, [[maybe_unused]] bool stream) {
   if constexpr (kLanes<V> == 1) {
     p[blocked(k0, 0)] = static_cast<float>(a.x);
     p[blocked(k0, 1)] = static_cast<float>(a.y);
@@ -151,6 +152,20 @@ template <class V> inline void store3b_float(float* p, long k0, const V3<V>& a) 
   } else {
     using F = typename FloatLanes<kLanes<V>>::type;
     const F fx = __builtin_convertvector(a.x, F), fy = __builtin_convertvector(a.y, F), fz = __builtin_convertvector(a.z, F);
+#if defined(__AVX2__) || defined(__AVX512F__)
+    if (stream) {
+      if constexpr (kLanes<V> == 8) {
+        _mm256_stream_ps(p + blocked(k0, 0), reinterpret_cast<__m256>(fx));
+        _mm256_stream_ps(p + blocked(k0, 1), reinterpret_cast<__m256>(fy));
+        _mm256_stream_ps(p + blocked(k0, 2), reinterpret_cast<__m256>(fz));
+      } else {
+        _mm_stream_ps(p + blocked(k0, 0), reinterpret_cast<__m128>(fx));
+        _mm_stream_ps(p + blocked(k0, 1), reinterpret_cast<__m128>(fy));
+        _mm_stream_ps(p + blocked(k0, 2), reinterpret_cast<__m128>(fz));
+      }
+      return;
+    }
+#endif
     __builtin_memcpy(p + blocked(k0, 0), &fx, sizeof(F));
     __builtin_memcpy(p + blocked(k0, 1), &fy, sizeof(F));
     __builtin_memcpy(p + blocked(k0, 2), &fz, sizeof(F));
@@ -342,9 +357,9 @@ template <class V> inline void bond_block(const BondKernelArgs& a, long k0, cons
   store3b(a.nv, k0, select(live_m, n, n_old));
   store3b(a.ft, k0, select(live_m, f_t, ft_old));
   store3b(a.mt, k0, select(live_m, m_t, mt_old));
-  store3b_float(a.force_j, k0, select(carries, F, zero));
-  store3b_float(a.torque_j, k0, select(carries, torque_j, zero));
-  store3b_float(a.torque_i, k0, select(carries, torque_i, zero));
+  store3b_float(a.force_j, k0, select(carries, F, zero), a.stream_outputs);
+  store3b_float(a.torque_j, k0, select(carries, torque_j, zero), a.stream_outputs);
+  store3b_float(a.torque_i, k0, select(carries, torque_i, zero), a.stream_outputs);
   store<V>(a.fn + k0, live_m ? f_n : fn_old);
   store<V>(a.mn + k0, live_m ? m_n : mn_old);
   if (a.lambda) store<V>(a.damage + k0, live_m ? damage : damage_old);
@@ -366,6 +381,9 @@ template <class V> inline void bond_range(const BondKernelArgs& a, long begin, l
   long k = begin;
   for (; k + W <= end; k += W) bond_block<V>(a, k, sink);
   for (; k < end; ++k) bond_block<double>(a, k, sink);
+#if defined(__AVX2__) || defined(__AVX512F__)
+  if (a.stream_outputs) _mm_sfence();  // the streamed outputs visible before the gather reads them
+#endif
 }
 
 }  // namespace

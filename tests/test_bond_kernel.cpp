@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <tuple>
 #include <utility>
@@ -77,9 +78,11 @@ void impose_motion(Block& b, long step) {
   }
 }
 
-void run(Block& b, int lanes, int threads, long steps, long prefetch = 0) {
+void run(Block& b, int lanes, int threads, long steps, long prefetch = 0,
+         sim::BondOutputStores stores = sim::BondOutputStores::automatic) {
   sim::set_bond_kernel_lanes(lanes);
   sim::set_bond_prefetch(prefetch);
+  sim::set_bond_output_stores(stores);
   const int threads_before = omp_get_max_threads();
   omp_set_num_threads(threads);
   const double dt = 1e-7;
@@ -92,6 +95,7 @@ void run(Block& b, int lanes, int threads, long steps, long prefetch = 0) {
   }
   sim::set_bond_kernel_lanes(0);
   sim::set_bond_prefetch(0);
+  sim::set_bond_output_stores(sim::BondOutputStores::automatic);
   omp_set_num_threads(threads_before);
 }
 
@@ -122,7 +126,7 @@ bool same_events(const std::vector<sim::BondBreakEvent>& a, const std::vector<si
 }
 }  // namespace
 
-TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds, with and without prefetch, agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
+TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds, with and without prefetch and streamed outputs, agree bit for bit on 1 and 2 threads over 1,000 steps", "[bond][kernel]") {
   const long steps = 1000;
   // the plain kernel, with the friction term of the shear strength, and with crushing at a plateau
   // and with strengths that rise with the loading rate
@@ -162,27 +166,50 @@ TEST_CASE("Bond kernel: scalar, AVX2 and AVX-512 builds, with and without prefet
       continue;
     }
     for (int t : {1, 2}) {
-      if (l == 1 && t == 1) continue;
-      // with the kernel's software prefetch (sim/bond_kernel.hpp) at two distances; the
-      // reference runs without
-      const long prefetch = t == 1 ? sim::kBondVectorBlock : 128;
-      Block b = make_block(tan_phi, plateau, rate);
-      run(b, l, t, steps, prefetch);
-      CHECK(same_bits(b.bs.load_start, ref.bs.load_start));
-      INFO("lanes " << l << ", threads " << t);
-      CHECK(same_bits(b.bs.fn, ref.bs.fn));
-      CHECK(same_bits(b.bs.ft, ref.bs.ft));
-      CHECK(same_bits(b.bs.mn, ref.bs.mn));
-      CHECK(same_bits(b.bs.mt, ref.bs.mt));
-      CHECK(same_bits(b.bs.n, ref.bs.n));
-      CHECK(same_bits(b.bs.force_j, ref.bs.force_j));
-      CHECK(same_bits(b.bs.torque_i, ref.bs.torque_i));
-      CHECK(same_bits(b.bs.torque_j, ref.bs.torque_j));
-      CHECK(same_bits(b.bs.damage, ref.bs.damage));
-      CHECK(same_bits(b.bs.intact, ref.bs.intact));
-      CHECK(same_events(b.events, ref.events));
+      for (bool streamed : {false, true}) {
+        if (l == 1 && t == 1 && !streamed) continue;
+        // with the kernel's software prefetch (sim/bond_kernel.hpp) at two distances, or with its
+        // outputs written by non-temporal stores (the scalar build writes them cached whatever
+        // the setting); the reference runs with neither (this block is below the automatic
+        // setting's threshold)
+        REQUIRE_FALSE(sim::streams_bond_outputs(ref.bm.size()));
+        const long prefetch = streamed ? 0 : t == 1 ? sim::kBondVectorBlock : 128;
+        Block b = make_block(tan_phi, plateau, rate);
+        run(b, l, t, steps, prefetch, streamed ? sim::BondOutputStores::streamed : sim::BondOutputStores::cached);
+        CHECK(same_bits(b.bs.load_start, ref.bs.load_start));
+        INFO("lanes " << l << ", threads " << t << (streamed ? ", streamed outputs" : ", prefetch"));
+        CHECK(same_bits(b.bs.fn, ref.bs.fn));
+        CHECK(same_bits(b.bs.ft, ref.bs.ft));
+        CHECK(same_bits(b.bs.mn, ref.bs.mn));
+        CHECK(same_bits(b.bs.mt, ref.bs.mt));
+        CHECK(same_bits(b.bs.n, ref.bs.n));
+        CHECK(same_bits(b.bs.force_j, ref.bs.force_j));
+        CHECK(same_bits(b.bs.torque_i, ref.bs.torque_i));
+        CHECK(same_bits(b.bs.torque_j, ref.bs.torque_j));
+        CHECK(same_bits(b.bs.damage, ref.bs.damage));
+        CHECK(same_bits(b.bs.intact, ref.bs.intact));
+        CHECK(same_events(b.events, ref.events));
+      }
     }
   }
+}
+
+TEST_CASE("Bond kernel: the outputs are streamed from the automatic threshold on or as set, and an unknown setting is one clear error", "[bond][kernel]") {
+  CHECK(sim::bond_output_stores() == sim::BondOutputStores::automatic);
+  CHECK_FALSE(sim::streams_bond_outputs(sim::kStreamedOutputsFromBonds - 1));
+  CHECK(sim::streams_bond_outputs(sim::kStreamedOutputsFromBonds));
+  sim::set_bond_output_stores(sim::BondOutputStores::cached);
+  CHECK_FALSE(sim::streams_bond_outputs(10 * sim::kStreamedOutputsFromBonds));
+  sim::set_bond_output_stores(sim::BondOutputStores::streamed);
+  CHECK(sim::streams_bond_outputs(8));
+  sim::set_bond_output_stores(sim::BondOutputStores::automatic);
+  for (auto m : {sim::BondOutputStores::automatic, sim::BondOutputStores::cached, sim::BondOutputStores::streamed})
+    CHECK(sim::parse_bond_output_stores(sim::bond_output_stores_name(m)) == m);
+  CHECK_THROWS_WITH(sim::parse_bond_output_stores("nontemporal"), Catch::Contains("allowed: automatic, cached, streamed"));
+  // the outputs' storage starts on a line, as the streamed stores need
+  sim::BlockedVec3f out;
+  out.assign(1000, sim::Vec3::Zero());
+  CHECK(reinterpret_cast<std::uintptr_t>(out.data()) % 64 == 0);
 }
 
 TEST_CASE("Bond kernel: the prefetch is off unless set, and a bad distance is one clear error", "[bond][kernel]") {

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "scenario/lab_scenario.hpp"
+#include "sim/bond_kernel.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -68,10 +69,11 @@ TEST_CASE("Energy: at the default step the energy fluctuates but does not drift"
   CHECK(std::abs(last - first) / first < 0.001);
 }
 
-TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[energy][determinism]") {
+TEST_CASE("Determinism: repeated runs, 1 vs 2 threads and cached vs streamed bond outputs are bit-identical", "[energy][determinism]") {
   // the full bending rig (1,666 spheres, 6,341 bonds): big enough that every stage runs on
   // both threads
-  auto run = [](int threads) {
+  auto run = [](int threads, sim::BondOutputStores stores = sim::BondOutputStores::automatic) {
+    sim::set_bond_output_stores(stores);
     scenario::ScenarioReader r("scenarios/bending.toml");
     auto setup = scenario::read_lab_setup(r);
     setup.solver.threads = threads;
@@ -79,13 +81,21 @@ TEST_CASE("Determinism: repeated runs and 1 vs 2 threads are bit-identical", "[e
     setup.test.ramp_time = 0;
     auto rig = stem::build_rig(setup);
     for (int k = 0; k < 1500; ++k) rig.sim->step();
+    sim::set_bond_output_stores(sim::BondOutputStores::automatic);
     return std::make_pair(rig.sim->state.x, rig.sim->walls[rig.load_wall].state.force);
   };
   const auto a = run(1), b = run(1), c = run(2);
+  // the outputs by non-temporal stores, which the gather then reads (the rig is below the
+  // automatic setting's threshold, so a and c wrote them cached)
+  const auto d = run(1, sim::BondOutputStores::streamed), e = run(2, sim::BondOutputStores::streamed);
   REQUIRE(a.second.z() > 0);  // the indenter is pressing on the stem
   CHECK(a.first == b.first);
   CHECK(a.first == c.first);
   CHECK(a.second == c.second);
+  CHECK(a.first == d.first);
+  CHECK(a.second == d.second);
+  CHECK(a.first == e.first);
+  CHECK(a.second == e.second);
 }
 
 TEST_CASE("Blow-up: a time step far above the stable one stops the run with a clear message", "[energy][stability]") {
