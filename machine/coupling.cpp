@@ -30,6 +30,15 @@ void BenchCoupling::advance(const std::function<void()>& after_substep) {
   w.state.velocity = c.velocity;
   w.state.angular_velocity = c.angular_velocity;
   if (clamp_ >= 0) sim_.clamps[clamp_].state.velocity = bench_.carriage().velocity;
+  // A stem in free uniform motion that the cutter cannot reach within this step (before the
+  // blade arrives): its sub-steps taken as one drift (sim::Simulation::coast). Its forces do not
+  // change, so the loads are those of the step's start.
+  if (sim_.coast(n_)) {
+    on_cutter_ = last_cutter_;
+    on_carriage_ = last_carriage_;
+    bench_.step(on_cutter_, on_carriage_);
+    return;
+  }
   // trapezoid over the step's force evaluations: the one at its start and its end count half
   BodyLoad cut{0.5 * last_cutter_.force, 0.5 * last_cutter_.torque}, car{0.5 * last_carriage_.force, sim::Vec3::Zero()};
   for (int k = 1; k <= n_; ++k) {

@@ -22,7 +22,8 @@ class BenchCoupling {
   // time step becomes h / n with n the smallest integer that keeps it at or below sim.dt.
   BenchCoupling(Bench& bench, sim::Simulation& sim, int cutter_wall, int clamp);
   // One Bullet step; `after_substep` (may be empty) runs after each DEM sub-step, e.g. to
-  // record that sub-step's bond breaks.
+  // record that sub-step's bond breaks. A step whose stem coasts (sim::Simulation::coast: in
+  // free uniform motion, the cutter out of reach) takes no sub-steps and calls it not at all.
   void advance(const std::function<void()>& after_substep = {});
   int substeps() const { return n_; }
   const BodyLoad& cutter_load() const { return on_cutter_; }      // averaged, last step

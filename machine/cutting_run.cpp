@@ -304,6 +304,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.break_depth_below_tip_p90 = quantile_linear(depth_below_tip, 0.9);
   res.edge_tip_height = tip_height;
   res.dem_steps = static_cast<long>(s.step_count);
+  res.dem_steps_coasted = static_cast<long>(s.coasted_steps);
   res.rebuilds = static_cast<long>(s.rebuild_count);
   const sim::Wall& cw = s.walls[wi];
   for (const auto& x : s.state.x)

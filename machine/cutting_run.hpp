@@ -88,6 +88,7 @@ struct CuttingResult {
   double min_cutter_rpm = 0;
   int substeps = 0;           // DEM steps per Bullet step
   double dem_dt = 0;          // s
+  long dem_steps_coasted = 0;  // DEM steps taken as one drift (the stem in free flight: sim::Simulation::coast)
   sim::SelectiveScalingReport selective_scaling;  // the band's joins (sim::Simulation::selective_mass_scaling)
   long dem_steps = 0, rebuilds = 0;  // DEM steps, neighbour-list builds
   long initial_bonds = 0, broken_bonds = 0;

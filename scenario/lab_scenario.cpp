@@ -31,6 +31,7 @@ static void read_solver(ScenarioReader& r, sim::SolverSettings& s) {
   s.max_speed = r.quantity("solver.max_speed", Dim::velocity, s.max_speed, Range::positive());
   // >= 1; 1000 is far beyond any quasi-static use (the step grows by its square root)
   s.mass_scaling = r.number("solver.mass_scaling", s.mass_scaling, {1, 1000, false, false});
+  s.coast = r.boolean("solver.coast", s.coast);
 }
 
 // [tissue.xylem], [tissue.phloem], [tissue.pith] (docs/scenario.md, "[tissue.xylem], ..."). The xylem is

@@ -166,6 +166,14 @@ std::string ScenarioReader::string(const std::string& key, std::optional<std::st
   return s->get();
 }
 
+bool ScenarioReader::boolean(const std::string& key, std::optional<bool> def) {
+  auto n = lookup(key, def.has_value());
+  if (!n) return *def;
+  auto b = n.as_boolean();
+  if (!b) fail(key, show(*n.node()), "expected true or false");
+  return b->get();
+}
+
 std::string ScenarioReader::choice(const std::string& key, std::optional<std::string> def,
                                    const std::vector<std::string>& allowed) {
   const std::string v = string(key, def);

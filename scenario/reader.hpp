@@ -35,6 +35,7 @@ class ScenarioReader {
   std::string choice(const std::string& key, std::optional<std::string> def,
                      const std::vector<std::string>& allowed);
   std::string string(const std::string& key, std::optional<std::string> def);
+  bool boolean(const std::string& key, std::optional<bool> def);  // TOML true or false
   std::vector<int> int_list(const std::string& key, std::optional<std::vector<int>> def, int lo, int hi);
   std::vector<double> number_list(const std::string& key);       // required, non-empty
   std::vector<std::string> string_list(const std::string& key);  // required, non-empty

@@ -34,6 +34,9 @@ struct SolverSettings {
   // Pass by the bonds one rigid clamp holds (Simulation::held_bond_count): true. false
   // updates them too, to the same result bit for bit (tests/test_lab.cpp checks it).
   bool pass_by_held_bonds = true;
+  // Coast through steps of free uniform motion (Simulation::coast; docs/engine.md, "Coasting")
+  // where a caller asks for it: true. false steps them, to the same motion up to round-off.
+  bool coast = true;
 };
 
 // Why the time step is what it is (printed by every run).
@@ -95,6 +98,17 @@ class Simulation {
   // One step: kick and drift, walls, neighbours, forces (contacts, walls, bonds), then a
   // gather per particle with damping and the second kick.
   void step();
+  // Coasting (sim/simulation_coast.cpp): whether the next `steps` steps may be taken as one
+  // drift, x += v dt each, and the clamps and walls moved as stepping would: the model in free
+  // uniform motion (every sphere at the clamps' velocity, no spin, no net force or torque, each
+  // to kCoastTolerance skins of departure over the span) and no wall within reach of any sphere
+  // meanwhile (its travel bound and the spheres' travel). coast() takes them if so (the
+  // forces kept: a rigid drift does not change them) and returns whether it did. Off with
+  // settings.coast = false.
+  static constexpr double kCoastTolerance = 1e-9;
+  bool can_coast(int steps) const;
+  bool coast(int steps);
+  std::int64_t coasted_steps = 0;  // steps coast() took so far
   int add_wall(Wall w);
   // Holds the clamp's particles (ParticleModel::fix) and drives them; call before prepare().
   int add_clamp(Clamp c);

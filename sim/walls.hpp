@@ -77,6 +77,10 @@ struct Wall {
 
   // The wall's travel since the last build, bounded from above (m).
   double moved_since_build() const;
+  // How far its surface can move over the next `span` seconds, bounded from above (m): its
+  // velocity now (or its prescribed one, if larger) and its rotation, a spin about its symmetry
+  // axis counted at most spin_tolerance (sim/simulation_coast.cpp).
+  double travel_bound(double span) const;
   Vec3 point_velocity(const Vec3& p) const { return state.velocity + state.angular_velocity.cross(p - state.origin); }
 };
 

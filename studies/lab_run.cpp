@@ -217,6 +217,8 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   sum.value("wall_contact_to_separation", r.wall_to_separation, "s");
   sum.count("particles_inside_cutter", r.particles_inside_cutter);
   sum.value("dem_time_step", r.dem_dt, "s");
+  sum.count("dem_steps", r.dem_steps);
+  sum.count("dem_steps_coasted", r.dem_steps_coasted);
   sum.count("mass_scaled_join_spheres", r.selective_scaling.scaled);
   sum.value("join_added_mass_fraction", r.selective_scaling.total_mass > 0 ? r.selective_scaling.added_mass / r.selective_scaling.total_mass : 0.0, "-");
   for (const auto* f : {&r.stubble_face, &r.free_face}) {

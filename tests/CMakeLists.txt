@@ -4,7 +4,7 @@ add_executable(stemcut_tests
   test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
   test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_simulator_spread.cpp test_findings.cpp test_mass_scaling.cpp
-  test_spin_rebuild.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp)
+  test_spin_rebuild.cpp test_coast.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_studies stemcut_scenario stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing empty
@@ -299,6 +299,11 @@ add_test(NAME cli.sweep_reduced
 # completes, cuts (bonds break) and writes its tables; a missing cutter mesh is one clear error.
 add_test(NAME cli.cutting_reduced_runs_and_cuts
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_cutting.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Coasting in a cut: the reduced cut from 1 mm away coasts part of its approach and cuts within
+# 0.1 % of the same run stepped throughout.
+add_test(NAME cli.cutting_reduced_coasts_its_approach_to_the_same_cut
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_coast_cut.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting_coast
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cutting_reduced_with_band_severs_at_the_blade
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_band_cut.sh ${PROJECT_BINARY_DIR}/stemcut ${PROJECT_BINARY_DIR}/test_out/cutting_band

@@ -1,0 +1,86 @@
+// Coasting (docs/engine.md, "Coasting"): steps of a model in free uniform motion taken as one
+// drift. A stem fed rigidly on its clamp toward a cutter still some way off moves, in exact
+// arithmetic, as x(t) = x0 + v t with every bond and contact as it was; stepping it adds only
+// round-off (forces of ~1e-16 N on the main job's cut). So the steps before the blade arrives
+// need not be computed, only the drift, the clock, the clamps and the walls.
+#include "sim/simulation.hpp"
+#include "sim/stages.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+double Wall::travel_bound(double span) const {
+  // a spin about the wall's symmetry axis moves its surface by at most spin_tolerance
+  // (moved_since_build, above); any other rotation by the angle times its reach
+  const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
+                       : kind == WallKind::cylinder ? radius + half_length
+                                                    : 0.0;
+  const double speed = std::max(state.velocity.norm(), external_motion ? 0.0 : motion.velocity.norm());
+  Vec3 omega = state.angular_velocity;
+  if (!external_motion && motion.angular.norm() > omega.norm()) omega = motion.angular;
+  const Vec3 axis_local = kind == WallKind::cylinder ? this->axis_local : spin_axis_local;
+  double rotation = omega.norm() * span * reach;
+  if (axis_local.squaredNorm() > 0) {
+    const double tolerance = kind == WallKind::cylinder ? 0.0 : spin_tolerance;
+    const Vec3 a = (state.orientation * axis_local).normalized();
+    const double spin = omega.dot(a);
+    const double swing = (omega - spin * a).norm();
+    rotation = swing * span * reach + std::min(std::abs(spin) * span * reach, tolerance);
+  }
+  return speed * span + rotation;
+}
+
+bool Simulation::can_coast(int steps) const {
+  if (!settings.coast || steps < 1 || !(dt > 0)) return false;
+  const int n = model.size();
+  if (n == 0) return false;
+  const double span = steps * dt;
+  // the largest departure from a rigid drift over the span that is still round-off, m
+  const double tolerance = kCoastTolerance * scratch_.skin;
+  // every clamp moves at one velocity, constant over the span, its particles without spin
+  Vec3 v_ref = state.v[0];
+  for (size_t c = 0; c < clamps.size(); ++c) {
+    const Clamp& k = clamps[c];
+    if (!k.external_motion && k.motion.velocity.squaredNorm() > 0 &&
+        (k.motion.factor(time) != 1.0 || k.motion.factor(time + span) != 1.0))
+      return false;  // still ramping (or not yet started): its velocity changes
+    if (c == 0) v_ref = k.state.velocity;
+    else if (k.state.velocity != v_ref) return false;
+  }
+  for (int p = 0; p < n; ++p) {
+    const double r = model.radius[p];
+    if ((state.v[p] - v_ref).norm() * span > tolerance) return false;
+    if (state.w[p].norm() * r * span > tolerance) return false;
+    if (state.f[p].norm() * model.inv_mass[p] * span * span > tolerance) return false;
+    if (state.t[p].norm() * model.inv_inertia[p] * r * span * span > tolerance) return false;
+  }
+  // no wall comes within reach of a sphere meanwhile: the spheres' travel and the wall's (the
+  // step after a coast finds the spheres moved past their allowance and rebuilds the lists)
+  const double margin_spheres = v_ref.norm() * span + tolerance;
+  for (const Wall& w : walls) {
+    const double margin = margin_spheres + w.travel_bound(span);
+    for (int p = 0; p < n; ++p)
+      if (wall_near(w, state.x[p], model.radius[p], margin)) return false;
+  }
+  return true;
+}
+
+bool Simulation::coast(int steps) {
+  if (!can_coast(steps)) return false;
+  new_breaks.clear();
+  for (int k = 0; k < steps; ++k) {
+    drive_clamps(clamps, state, time, dt);
+    move_walls(walls, time, dt);
+    time += dt;
+  }
+  const int n = model.size();
+  for (int p = 0; p < n; ++p)
+    for (int k = 0; k < steps; ++k) state.x[p] += dt * state.v[p];
+  step_count += steps;
+  coasted_steps += steps;
+  return true;
+}
+
+}  // namespace sim
