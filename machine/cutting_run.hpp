@@ -7,8 +7,8 @@
 // Placement: the stem's axis is x, centred at the origin, its stubble end at -length/2. The
 // cut plane is x = cut_position; the cutter's axis is +x when its flat face is toward the
 // stubble, -x when its bevelled face is. The carriage feeds along +y; the stem meets the rim
-// at `radial_angle` from the cutter's line of feed (0: head-on, at the rim point nearest the
-// stem), starting `approach_gap` away.
+// at `radial_angle` from the cutter's line of feed (0: head-on), the rim starting `approach_gap`
+// from the stem's surface at every angle.
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -45,7 +45,7 @@ struct CuttingSetup {
   double clamp_stiffness = 0;       // N/m per clamped sphere (the jaws' pads, sim/clamp.hpp); 0: rigid
   bool clamp_surface_only = false;   // the jaws hold the outer ring of spheres only (the bark), the core rides on its bonds
   bool clamp_locks_rotation = true;  // a rigid clamp also holds its spheres' spin (sim/clamp.hpp)
-  double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: the rim point on the line of feed)
+  double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: head-on, the rim point on the line of feed)
   double tilt = 0;                  // rad, of the cutter's axis from the stem's axis, about the feed direction
   double approach_gap = 0.5e-3;     // m, rim to stem surface at the start
   double cutter_speed = 600;        // rpm at the start (the motor then holds what it can)
@@ -62,8 +62,9 @@ struct CuttingSetup {
 };
 
 // Where the cutter sits: its centre and spin axis (world), for a stem along x centred at the
-// origin, fed along +y. The rim point at `radial_angle` round the disc from the line of feed
-// lies `approach_gap` ahead of the stem's surface, on the line of feed through its axis.
+// origin, fed along +y. The radius at `radial_angle` round the disc from the line of feed passes
+// through the stem's axis (in the cut plane), and its rim point, the rim's nearest to the axis,
+// lies `approach_gap` from the stem's surface.
 struct CutterPlacement {
   sim::Vec3 centre, axis;
   sim::Vec3 contact_point;  // that rim point

@@ -5,7 +5,8 @@
 # (scenarios/compare_edges_band.toml: the flat face and the bevel toward the stubble, the radial
 # angle at 0, 10, 20, 30 and 40 degrees, three repeats of each with their own draws of the scatter,
 # 18 cuts; each run stops 0.5 mm after the cut; 15 minutes on 2 cores, 2026-12-24, since the band's
-# join spheres carry the scaled mass and the neighbour search keeps pace with the debris; 35-41 before), then the break maps
+# join spheres carry the scaled mass and the neighbour search keeps pace with the debris; 35-41 before;
+# 29.6 minutes on 2026-12-25's contended machine, the cuts coasting through their approach), then the break maps
 # of the flat and the bevel run. (The coarse stem's quicker comparison, with the bevel-angle sweep
 # but no band and no repeats: `build/stemcut compare scenarios/compare_edges.toml`.) Outputs go to
 # out/compare/: compare.md and compare.csv (the table and the study's findings tested), the

@@ -91,13 +91,14 @@ TEST_CASE("The committed cutter mesh loads through assimp as a closed solid of t
   CHECK(sim::enclosed_volume(*m) == Approx(sim::enclosed_volume(*g)).epsilon(1e-6));  // assimp reads floats
 }
 
-TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the stem, and tilt turns the axis", "[cutter][cutting]") {
+TEST_CASE("Cutter placement: the radius at the radial angle passes through the stem's axis, the rim starts approach_gap from the stem, and tilt turns the axis", "[cutter][cutting]") {
   machine::CuttingSetup s;
   s.geometry.diameter = 6e-3;
   s.cut_position = -20e-3;
   s.approach_gap = 0.5e-3;
   const double R = 0.2;
-  for (double deg : {0.0, 15.0, 30.0, 45.0}) {
+  const sim::Vec3 axis_point(-20e-3, 0, 0);  // the stem's axis in the cut plane
+  for (double deg : {0.0, 15.0, 30.0, 40.0, 60.0}) {
     for (double tilt : {0.0, 10.0}) {
       for (bool flat : {true, false}) {
         s.radial_angle = deg * sim::kPi / 180;
@@ -108,7 +109,9 @@ TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the
         // the contact point is on the rim, in the disc's plane
         CHECK((p.contact_point - p.centre).norm() == Approx(R).epsilon(1e-12));
         CHECK(std::abs((p.contact_point - p.centre).dot(p.axis)) < 1e-12);
-        CHECK((p.contact_point - sim::Vec3(-20e-3, 3.5e-3, 0)).norm() < 1e-15);
+        // on the radius through the stem's axis, approach_gap from the 3 mm surface
+        CHECK((p.contact_point - axis_point).norm() == Approx(3.5e-3).epsilon(1e-12));
+        CHECK((p.centre - axis_point).norm() == Approx(R + 3.5e-3).epsilon(1e-12));
         // the radius to it makes the radial angle with the line of feed
         const sim::Vec3 radius = (p.contact_point - p.centre).normalized();
         CHECK(std::acos(std::clamp(-radius.y(), -1.0, 1.0)) * 180 / sim::kPi == Approx(deg).margin(1e-9));
@@ -116,6 +119,18 @@ TEST_CASE("Cutter placement: the rim point at the radial angle lies ahead of the
         CHECK(std::abs(p.axis.y()) < 1e-15);
         CHECK(std::acos(std::abs(p.axis.x())) * 180 / sim::kPi == Approx(tilt).margin(1e-9));
         CHECK((p.axis.x() > 0) == flat);
+        if (tilt == 0) {
+          // the rim, sampled round the disc, never comes nearer the stem's surface than the gap
+          // (until 2026-12-25 it reached 0.32 mm inside a 6 mm stem at 40 degrees)
+          const sim::Vec3 e1 = (p.contact_point - p.centre).normalized(), e2 = p.axis.cross(e1).normalized();
+          double nearest = 1e300;
+          for (int k = -2000; k <= 2000; ++k) {
+            const double a = k * 1e-4;  // +-0.2 rad round the disc from the contact point
+            const sim::Vec3 q = p.centre + R * (std::cos(a) * e1 + std::sin(a) * e2);
+            nearest = std::min(nearest, std::hypot(q.y(), q.z()) - 3e-3);
+          }
+          CHECK(nearest == Approx(0.5e-3).epsilon(1e-6));
+        }
       }
     }
   }
