@@ -57,7 +57,8 @@ bool Simulation::can_coast(int steps) const {
     if (state.t[p].norm() * model.inv_inertia[p] * r * span * span > tolerance) return false;
   }
   // no wall comes within reach of a sphere meanwhile: the spheres' travel and the wall's (the
-  // step after a coast finds the spheres moved past their allowance and rebuilds the lists)
+  // step after a coast checks each sphere's travel since the lists' build against its allowance,
+  // as after any step, and rebuilds them if it is past it)
   const double margin_spheres = v_ref.norm() * span + tolerance;
   for (const Wall& w : walls) {
     const double margin = margin_spheres + w.travel_bound(span);
