@@ -145,7 +145,6 @@ int cmd_bench(const BenchArgs& a) {
     for (const BondKernelSetting& k : settings) {
       sim::set_bond_kernel_lanes(l);
       k.apply();
-      const sim::BondOutputStores st = k.stores;
       for (int t : threads) {
         setup.solver.threads = t;
         stem::LabRig rig = stem::build_rig(setup);
@@ -160,7 +159,7 @@ int cmd_bench(const BenchArgs& a) {
                     // "bending threads=..." as benchmarks/run_peer_comparison.sh parses it
                     setup.kind == stem::LabTest::bending ? "bending" : stem::lab_test_name(setup.kind), t, s.model.size(), s.bond_model.size(), a.steps, wall, ns,
                     wall / (static_cast<double>(a.steps) * s.bond_model.size()) * 1e9, l, sim::bond_prefetch_distance(),
-                    sim::bond_output_stores_name(st), sim::streams_bond_outputs(s.bond_model.size()) ? "(streamed)" : "(cached)");
+                    sim::bond_output_stores_name(k.stores), sim::streams_bond_outputs(s.bond_model.size()) ? "(streamed)" : "(cached)");
         std::fflush(stdout);
       }
     }

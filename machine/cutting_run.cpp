@@ -35,7 +35,7 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   // The radius at the radial angle from the line of feed passes through the stem's axis, and its
   // rim point lies approach_gap from the stem's surface: every rim point is then at least that far
   // from it. (Until 2026-12-25 that rim point was put on the line of feed through the axis, which
-  // left the rim (D/2 + gap) cos(angle) from the axis: inside a 6 mm stem from 31 degrees on.)
+  // left the rim about (D/2 + gap) cos(angle) from the axis: inside a 6 mm stem from 31.3 degrees on.)
   const sim::Vec3 toward = std::cos(S.radial_angle) * feed - std::sin(S.radial_angle) * across;  // axis to the centre
   p.contact_point = sim::Vec3(S.cut_position, 0, 0) + (0.5 * S.geometry.diameter + S.approach_gap) * toward;
   p.centre = p.contact_point + R * toward;

@@ -63,8 +63,9 @@ void set_bond_prefetch(long distance);
 // of each output line that an ordinary store makes first. Streamed outputs reach the gather from
 // memory, so they pay only where the bond arrays do not fit the caches anyway: `automatic` (the
 // default) streams from kStreamedOutputsFromBonds bonds on (some 48 MB of bond arrays, above
-// this project's 32 MiB L3). Measured (benchmarks/2026-12-25-bond-output-stores.md): -3 to -8 % on
-// the 1e5- and 1e6-sphere stems, +3 to +6 % on the 1,666-sphere one. The scalar build always
+// this project's 32 MiB L3). Measured (benchmarks/2026-12-25-bond-output-stores.md, two runs): -4 to
+// -15 % on the 1e6-sphere stem, -1.8 to -12.3 % on the 1e5 one in 6 of 8 comparisons, +2.5 to
+// +5.8 % on the cached 1,666-sphere one (which automatic does not stream). The scalar build always
 // writes cached. No result changes: the same values are stored either way.
 enum class BondOutputStores { automatic, cached, streamed };
 constexpr long kStreamedOutputsFromBonds = 131072;

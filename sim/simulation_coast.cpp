@@ -11,27 +11,6 @@
 
 namespace sim {
 
-double Wall::travel_bound(double span) const {
-  // a spin about the wall's symmetry axis moves its surface by at most spin_tolerance
-  // (moved_since_build, above); any other rotation by the angle times its reach
-  const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
-                       : kind == WallKind::cylinder ? radius + half_length
-                                                    : 0.0;
-  const double speed = std::max(state.velocity.norm(), external_motion ? 0.0 : motion.velocity.norm());
-  Vec3 omega = state.angular_velocity;
-  if (!external_motion && motion.angular.norm() > omega.norm()) omega = motion.angular;
-  const Vec3 axis_local = kind == WallKind::cylinder ? this->axis_local : spin_axis_local;
-  double rotation = omega.norm() * span * reach;
-  if (axis_local.squaredNorm() > 0) {
-    const double tolerance = kind == WallKind::cylinder ? 0.0 : spin_tolerance;
-    const Vec3 a = (state.orientation * axis_local).normalized();
-    const double spin = omega.dot(a);
-    const double swing = (omega - spin * a).norm();
-    rotation = swing * span * reach + std::min(std::abs(spin) * span * reach, tolerance);
-  }
-  return speed * span + rotation;
-}
-
 bool Simulation::can_coast(int steps) const {
   if (!settings.coast || steps < 1 || !(dt > 0)) return false;
   const int n = model.size();

@@ -1,5 +1,6 @@
 #include "sim/walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sim {
@@ -11,6 +12,23 @@ double PrescribedMotion::factor(double t) const {
   return 0.5 * (1 - std::cos(kPi * s / ramp_time));
 }
 
+namespace {
+// How far the wall's surface reaches from its origin (a rotation by an angle moves it by at most
+// the angle times this), m.
+double reach_of(const Wall& w) {
+  return w.kind == WallKind::mesh ? w.mesh->bounding_radius() : w.kind == WallKind::cylinder ? w.radius + w.half_length : 0.0;
+}
+// Its axis of revolution (local; zero: none) and how far a spin about it moves the surface at most.
+struct Revolution {
+  Vec3 axis_local;
+  double tolerance;
+};
+Revolution revolution_of(const Wall& w) {
+  if (w.kind == WallKind::cylinder) return {w.axis_local, 0.0};
+  return {w.spin_axis_local, w.spin_tolerance};
+}
+}  // namespace
+
 // The rotation since the build split into a twist about the wall's axis of revolution (its axis
 // at the build) and a swing of that axis: the twist moves the surface by at most
 // spin_tolerance, the swing by its angle times the reach.
@@ -18,22 +36,37 @@ double Wall::moved_since_build() const {
   auto angle = [](const Quat& q) {
     return 2.0 * std::abs(std::asin(std::min(1.0, q.vec().norm())));
   };
-  const double reach = kind == WallKind::mesh ? mesh->bounding_radius()
-                       : kind == WallKind::cylinder ? radius + half_length
-                                                    : 0.0;
+  const double reach = reach_of(*this);
   const Quat q = state.orientation * state.orientation_at_build.inverse();
-  const Vec3 axis_local = kind == WallKind::cylinder ? this->axis_local : spin_axis_local;
+  const Revolution rev = revolution_of(*this);
   double rotation = angle(q) * reach;
-  if (axis_local.squaredNorm() > 0) {
-    const double tolerance = kind == WallKind::cylinder ? 0.0 : spin_tolerance;
-    const Vec3 a = (state.orientation_at_build * axis_local).normalized();
+  if (rev.axis_local.squaredNorm() > 0) {
+    const Vec3 a = (state.orientation_at_build * rev.axis_local).normalized();
     const Vec3 along = q.vec().dot(a) * a;
     Quat twist(q.w(), along.x(), along.y(), along.z());
     twist = twist.norm() > 0 ? twist.normalized() : Quat::Identity();  // a half turn across the axis: no twist
     const Quat swing = q * twist.inverse();
-    rotation = angle(swing) * reach + std::min(angle(twist) * reach, tolerance);
+    rotation = angle(swing) * reach + std::min(angle(twist) * reach, rev.tolerance);
   }
   return (state.origin - state.origin_at_build).norm() + rotation;
+}
+
+// The same bound over the next `span` seconds from the velocities now (the prescribed ones where
+// larger): the spin about the axis of revolution moves the surface by at most its tolerance.
+double Wall::travel_bound(double span) const {
+  const double reach = reach_of(*this);
+  const double speed = std::max(state.velocity.norm(), external_motion ? 0.0 : motion.velocity.norm());
+  Vec3 omega = state.angular_velocity;
+  if (!external_motion && motion.angular.norm() > omega.norm()) omega = motion.angular;
+  const Revolution rev = revolution_of(*this);
+  double rotation = omega.norm() * span * reach;
+  if (rev.axis_local.squaredNorm() > 0) {
+    const Vec3 a = (state.orientation * rev.axis_local).normalized();
+    const double spin = omega.dot(a);
+    const double swing = (omega - spin * a).norm();
+    rotation = swing * span * reach + std::min(std::abs(spin) * span * reach, rev.tolerance);
+  }
+  return speed * span + rotation;
 }
 
 // Analytic cylinder (rod or tube) of finite length; the end caps are not contact surfaces.

@@ -79,7 +79,7 @@ struct Wall {
   double moved_since_build() const;
   // How far its surface can move over the next `span` seconds, bounded from above (m): its
   // velocity now (or its prescribed one, if larger) and its rotation, a spin about its symmetry
-  // axis counted at most spin_tolerance (sim/simulation_coast.cpp).
+  // axis counted at most spin_tolerance (as moved_since_build counts it).
   double travel_bound(double span) const;
   Vec3 point_velocity(const Vec3& p) const { return state.velocity + state.angular_velocity.cross(p - state.origin); }
 };

@@ -121,7 +121,7 @@ TEST_CASE("Cutter placement: the radius at the radial angle passes through the s
         CHECK((p.axis.x() > 0) == flat);
         if (tilt == 0) {
           // the rim, sampled round the disc, never comes nearer the stem's surface than the gap
-          // (until 2026-12-25 it reached 0.32 mm inside a 6 mm stem at 40 degrees)
+          // (until 2026-12-25 it reached 0.31 mm inside a 6 mm stem at 40 degrees)
           const sim::Vec3 e1 = (p.contact_point - p.centre).normalized(), e2 = p.axis.cross(e1).normalized();
           double nearest = 1e300;
           for (int k = -2000; k <= 2000; ++k) {
