@@ -163,7 +163,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-3, 0.999));
   c_wood->add_option("--exponent", wood.exponent, "Hankinson's n for every property (default 2)")->check(CLI::Range(0.1, 10.0));
   c_wood->add_option("--out", wood.out, "write the set as a parameter file (for validate --parameters)");
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help: printed, exit 0
+    // a bad command line is bad input like any other: one "stemcut: error:" line and exit 2
+    // (CLI11's own codes, 105 for a value outside its set and so on, said nothing more)
+    std::fprintf(stderr, "stemcut: error: %s\nRun with --help for more information.\n", e.what());
+    return 2;
+  }
   try {
     if (*c_run) return studies::run_scenario(run);
     if (*c_wood) return studies::derive_wood(wood);

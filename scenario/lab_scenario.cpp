@@ -196,6 +196,7 @@ static std::shared_ptr<sim::TriangleMesh> read_mesh(ScenarioReader& r, const std
   }
   if (!(unit > 0)) r.fail(unit_key, "\"" + u + "\"", "must be a positive length");
   const auto path = (std::filesystem::path(r.path()).parent_path() / rel).lexically_normal().string();
+  r.note_file_read(path);
   try {
     return sim::load_mesh(path, unit, closed_solid);
   } catch (const sim::UserError& e) {

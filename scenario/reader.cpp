@@ -101,6 +101,12 @@ toml::node_view<const toml::node> ScenarioReader::lookup(const std::string& key,
   return n;
 }
 
+std::string ScenarioReader::canonical() const {
+  std::ostringstream o;
+  o << root_;
+  return o.str();
+}
+
 bool ScenarioReader::has(const std::string& key) const { return root_.at_path(key).node() != nullptr; }
 
 static std::string show(const toml::node& n) {

@@ -55,6 +55,13 @@ class ScenarioReader {
   // Whether the two describe the same run: the same document once overlays and sets are applied
   // (keys and values; the text and its comments may differ).
   bool same_document(const ScenarioReader& o) const { return root_ == o.root_; }
+  // The document as one canonical text (keys sorted, values only, no comments): what a run's
+  // stamp hashes (studies/run_stamp.hpp).
+  std::string canonical() const;
+  // Files other than scenario and overlays that reading the setup opened (meshes): their
+  // contents are part of what a run ran. Noted by whoever opens them.
+  void note_file_read(const std::string& path) { files_read_.push_back(path); }
+  const std::vector<std::string>& files_read() const { return files_read_; }
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
 
  private:
@@ -68,6 +75,7 @@ class ScenarioReader {
   std::string path_, text_;
   std::vector<std::pair<std::string, std::string>> overlaid_;  // table, file
   toml::table root_;
+  std::vector<std::string> files_read_;
   std::set<std::string> used_;
 };
 

@@ -2,7 +2,7 @@
 # the calibrations, the sweep, the comparison of edges, the wood derivation, the gap diagnosis;
 # their child runs, job lists, reports and result files.
 add_library(stemcut_studies STATIC lab_run.cpp result_files.cpp validate.cpp calibration_runs.cpp calibrate.cpp joint.cpp
-            sweep.cpp compare.cpp plot_script.cpp wood.cpp gap.cpp gap_setup.cpp gap_report.cpp gap_selftest.cpp)
+            sweep.cpp compare.cpp plot_script.cpp wood.cpp gap.cpp gap_setup.cpp gap_report.cpp gap_selftest.cpp run_stamp.cpp)
 # the plots are drawn by scripts/*.py of this source tree
 target_compile_definitions(stemcut_studies PRIVATE STEMCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(stemcut_studies PUBLIC ${PROJECT_SOURCE_DIR})

@@ -92,7 +92,7 @@ bool run_stage(const Settings& S, const BatchArgs& a, Stage& st, const Design& d
                                     std::to_string(r + 1) + "\n",
                                 S.threads_per_run));
   }
-  auto done = [&](const Job& j) { return read_run_summary(j.dir).has_value(); };
+  auto done = [&](const Job& j) { return scenario_run_done(j) && read_run_summary(j.dir).has_value(); };
   if (!execute_jobs(jobs, done, S.jobs, a.job_list, "stage " + st.name, "runs", "calibrate")) return false;
   std::vector<std::vector<double>> X;
   std::vector<double> yp, ys;
@@ -225,7 +225,8 @@ int calibrate(const BatchArgs& a) {
   // A validation counts only for the parameter set it validated (a changed optimum redoes it).
   std::vector<Job> v{validation_job("validate", vdir, params, S.validate_scenarios, S.reference,
                                     std::max(1, S.threads_per_run * S.jobs), true)};
-  auto vdone = [&](const Job&) { return validation_done(vdir, params); };
+  const RunStamp vstamp = expected_validation_stamp(params, S.validate_scenarios, S.reference, {});
+  auto vdone = [&](const Job&) { return validation_done(vdir, params, vstamp); };
   if (!a.job_list.empty() && !vdone(v[0])) {
     write_job_list(a.job_list, v);
     std::printf("validation of the optimum written to %s; run it, then stemcut calibrate again for the report\n",

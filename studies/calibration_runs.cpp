@@ -1,4 +1,5 @@
 #include "studies/calibration_runs.hpp"
+#include "studies/run_stamp.hpp"
 #include "studies/result_files.hpp"
 
 #include <cmath>
@@ -186,6 +187,11 @@ std::optional<RunSummary> read_run_summary(const std::string& dir) {
   return r;
 }
 
+bool scenario_run_done(const calibration::Job& j) {
+  if (!fs::exists(j.dir + "/summary.csv")) return false;
+  return resume_run(j.id, j.dir, expected_run_stamp(j.dir + "/scenario.toml", "", {}));
+}
+
 calibration::Job validation_job(const std::string& id, const std::string& dir, const std::string& params,
                                 const std::string& scenarios, const std::string& reference, int threads, bool plots) {
   calibration::Job j{id, dir, {self_exe(), "validate", "--parameters", params, "--scenarios", scenarios, "--reference",
@@ -194,14 +200,20 @@ calibration::Job validation_job(const std::string& id, const std::string& dir, c
   return j;
 }
 
-bool validation_done(const std::string& dir, const std::string& params) {
+bool validation_done(const std::string& dir, const std::string& params, const RunStamp& expected) {
   // the same parameters, whatever the comments say (the values, not the file's text)
   if (!fs::exists(dir + "/validation.csv")) return false;
   try {
-    return toml::parse_file(dir + "/validated_parameters.toml") == toml::parse_file(params);
+    if (toml::parse_file(dir + "/validated_parameters.toml") != toml::parse_file(params)) return false;
   } catch (const std::exception&) {
     return false;  // no stamp, or an unreadable one: not validated
   }
+  std::string why;
+  if (validation_stamp_current(dir, expected, &why)) return true;
+  std::printf("  %s: validate again: %s\n", dir.c_str(), why.c_str());
+  std::fflush(stdout);
+  fs::remove(dir + "/validation.csv");
+  return false;
 }
 
 void stamp_validation(const std::string& dir, const std::string& params) {

@@ -14,6 +14,7 @@
 #include "studies/result_files.hpp"  // read_summary_csv, ValidationRow
 #include "scenario/reader.hpp"
 #include "calibration/job_queue.hpp"
+#include "studies/run_stamp.hpp"
 
 namespace studies {
 
@@ -68,13 +69,19 @@ struct RunSummary {
   bool fractured = false;
 };
 std::optional<RunSummary> read_run_summary(const std::string& dir);
+// Whether a scenario_job's run in its folder is current: finished, by this simulator, of the
+// scenario.toml written there now (studies/run_stamp.hpp: resume_run); a stale one is said and
+// its summary removed.
+bool scenario_run_done(const calibration::Job& j);
 
 // A `stemcut validate` child run of one parameter file into `dir`, and whether its result is
-// there for exactly that parameter file (dir/validated_parameters.toml is the stamp; call
-// stamp_validation after a successful run).
+// there for exactly that parameter file (dir/validated_parameters.toml; call stamp_validation
+// after a successful run) and for the lab scenarios, meshes and reference table and the
+// simulator of `expected` (expected_validation_stamp: dir/validated_stamp.txt, which the
+// validation writes). A stale one is said on stdout, with why, and its validation.csv removed.
 calibration::Job validation_job(const std::string& id, const std::string& dir, const std::string& params,
                                 const std::string& scenarios, const std::string& reference, int threads, bool plots);
-bool validation_done(const std::string& dir, const std::string& params);
+bool validation_done(const std::string& dir, const std::string& params, const RunStamp& expected);
 void stamp_validation(const std::string& dir, const std::string& params);
 
 // One test's row of a validation.csv.

@@ -15,6 +15,7 @@
 #include "studies/studies.hpp"
 #include "studies/plot_script.hpp"
 #include "studies/result_files.hpp"
+#include "studies/run_stamp.hpp"
 #include "calibration/csv.hpp"
 #include "calibration/findings.hpp"
 #include "scenario/physical_tests.hpp"
@@ -33,6 +34,7 @@ struct Case {
   std::vector<std::string> sets; // key=value
   std::string parameters_text;   // the parameter file laid over, as read (a changed file is run again)
   calibration::Job job;
+  RunStamp stamp;                // what its run must have run to count as done
   std::string run_of;            // the case whose run this one is (the same scenario), or empty: its own
   std::map<std::string, std::string> summary;
   // from curve.csv
@@ -41,19 +43,12 @@ struct Case {
 };
 
 
-std::string stamp_of(const Case& c) {
+// The case's settings as given (its folder's case.txt: for the reader; whether its run is
+// current goes by the run's stamp, studies/run_stamp.hpp).
+std::string settings_of(const Case& c) {
   std::string s;
   for (const auto& kv : c.sets) s += kv + "\n";
   return s + c.parameters_text;
-}
-
-bool case_done(const Case& c) {
-  const auto v = read_summary_csv(c.job.dir);
-  if (v.count("status") == 0 || v.at("status") != "complete") return false;
-  std::ifstream f(c.job.dir + "/case.txt");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str() == stamp_of(c);
 }
 
 // Over the contact (sensor and clamp from curve.csv): the mean clamp force while the stem
@@ -203,19 +198,19 @@ int compare(const BatchArgs& a) {
   std::printf("compare: %zu cases, %zu cutting runs of %s (%zu case(s) the run of an earlier one), %d at a time, %d thread(s) each\n",
               cases.size(), js.size(), base.c_str(), shared, jobs, threads);
   std::fflush(stdout);
+  // A run is done when its summary is complete and its stamp is what the case's run would write
+  // today (the same simulator, scenario as resolved, meshes); else it is run again, its old
+  // summary gone first, so that one killed or failed part way is never taken for done.
+  for (auto& c : cases)
+    if (c.run_of.empty()) {
+      c.stamp = expected_run_stamp(base, parameters, c.sets);
+      std::ofstream(c.job.dir + "/case.txt") << settings_of(c);
+    }
   auto done = [&](const calibration::Job& j) {
     for (const auto& c : cases)
-      if (c.id == j.id) return case_done(c);
+      if (c.id == j.id) return resume_run(c.id, c.job.dir, c.stamp);
     return false;
   };
-  // the stamp goes in before the run, and an old summary goes out: a run finished with other
-  // settings is redone, and one killed part way is never taken for done
-  for (const auto& c : cases)
-    if (c.run_of.empty() && !case_done(c)) {
-      fs::remove(c.job.dir + "/summary.csv");
-      std::ofstream st(c.job.dir + "/case.txt");
-      st << stamp_of(c);
-    }
   if (!execute_jobs(js, done, jobs, a.job_list, "compare", "cutting runs", "compare")) return 0;
   int failed = 0;
   for (auto& c : cases) {

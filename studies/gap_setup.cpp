@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "studies/calibration_runs.hpp"
+#include "studies/run_stamp.hpp"
 #include "physics_fingerprint.hpp"
 #include "scenario/reader.hpp"
 #include "calibration/csv.hpp"
@@ -29,18 +30,6 @@ namespace {
 // A material effect's optimum this close to a simulated point (a fraction of the prior's span in
 // each fitted coordinate) is not simulated again: the check has converged.
 constexpr double kCheckTolerance = 0.01;
-
-std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 // The cache key of a simulation: the simulator itself (the physics fingerprint: a hash of every
 // source a validation runs and of the compiler, cmake/fingerprint.cmake), the parameter set's
@@ -61,9 +50,7 @@ std::string sim_key(const toml::table& params, const GapConfig& c, const std::ve
     h = fnv1a(file_text(c.cutting), h);
     for (const auto& kv : c.cutting_set) h = fnv1a(kv + "\n", h);
   }
-  char b[24];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
+  return hex16(h);
 }
 
 // The parameter tables a validation replaces, from a parameter file.
@@ -418,12 +405,11 @@ bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims,
     }
   }
   auto done = [&](const calibration::Job& j) {
-    if (fs::path(j.dir).filename() == kCuttingTest) {  // the same parameters (the folder's key), run to its end
-      const auto v = read_summary_csv(j.dir);
-      const auto st = v.find("status");
-      return st != v.end() && st->second == "complete";
-    }
-    if (!validation_done(j.dir, j.dir + "/parameters.toml")) return false;
+    if (fs::path(j.dir).filename() == kCuttingTest)  // the same parameters (the folder's key), run to its end, stamped so
+      return resume_run(j.id, j.dir,
+                        expected_run_stamp(c.cutting, (fs::path(j.dir).parent_path() / "parameters.toml").string(), c.cutting_set));
+    const std::string params = j.dir + "/parameters.toml";
+    if (!validation_done(j.dir, params, expected_validation_stamp(params, c.scenarios, c.reference, lab_labels))) return false;
     const auto v = read_validation(j.dir);
     for (const auto& t : stem::lab_tests())
       for (const auto& l : labels)

@@ -92,17 +92,20 @@ bool validate_points(const Settings& S, const BatchArgs& a, std::vector<Point>& 
   std::vector<Job> jobs;
   for (const auto& p : pts)
     jobs.push_back(validation_job(p.id, p.dir, p.params, S.scenarios, S.reference, S.threads_per_run, false));
+  std::vector<RunStamp> stamps;
+  for (const auto& p : pts) stamps.push_back(expected_validation_stamp(p.params, S.scenarios, S.reference, {}));
   auto done = [&](const Job& j) {
-    for (const auto& p : pts)
-      if (p.dir == j.dir) return validation_done(p.dir, p.params);
+    for (size_t k = 0; k < pts.size(); ++k)
+      if (pts[k].dir == j.dir) return validation_done(pts[k].dir, pts[k].params, stamps[k]);
     return false;
   };
   const auto outcomes = execute_jobs(jobs, done, S.jobs, a.job_list, stage, "validations of the four tests", "joint");
   if (!outcomes) return false;
   for (size_t k = 0; k < pts.size(); ++k)
     if ((*outcomes)[k].exit_code == 0 && !(*outcomes)[k].resumed) stamp_validation(pts[k].dir, pts[k].params);
-  for (auto& p : pts) {
-    p.ok = validation_done(p.dir, p.params);
+  for (size_t k = 0; k < pts.size(); ++k) {
+    Point& p = pts[k];
+    p.ok = validation_done(p.dir, p.params, stamps[k]);
     if (p.ok) p.result = read_validation(p.dir);
   }
   return true;

@@ -64,7 +64,12 @@ std::string describe_rig(const stem::LabSetup& s) {
   return d.str();
 }
 
-void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::string& dir) {
+static void add_stamp(SummaryCsv& sum, const RunStamp& stamp) {
+  sum.text("simulator", stamp.simulator);
+  sum.text("inputs", stamp.inputs);
+}
+
+void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::string& dir, const RunStamp* stamp) {
   std::printf("\n%s%s\n", describe_rig(s).c_str(),
               r.interrupted ? "\n  INTERRUPTED: partial results of an unfinished run" : "");
   std::printf("  bond disk: %s\n", s.bond.reading == stem::DiskReading::absolute_radius
@@ -106,6 +111,7 @@ void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::str
   sum.count("fractured", r.fractured ? 1 : 0);
   sum.count("broken_bonds", r.breaks);
   sum.value("wall_time", r.wall_seconds, "s");
+  if (stamp) add_stamp(sum, *stamp);
   sum.write(dir + "/summary.csv");
 }
 
@@ -121,6 +127,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   machine::CuttingSetup setup = scenario::read_cutting_setup(reader);
   const double reference = reader.quantity("reference.peak_force", sim::Dim::force, 0.0, scenario::Range::non_negative());
   reader.check_all_used();
+  const RunStamp stamp = stamp_of(reader);
   if (a.rate_check) throw sim::UserError(a.file + ": --rate-check is for the lab tests, not for a cutting run");
   if (a.threads > 0) setup.solver.threads = a.threads;
   machine::check_cutting_setup(setup);  // before any output exists
@@ -232,6 +239,7 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
     sum.value(k + "torn_fraction", f->torn_fraction, "-");
   }
   sum.value("wall_time", wall, "s");
+  add_stamp(sum, stamp);
   sum.write(dir + "/summary.csv");
   std::printf("outputs in %s/: run.h5, run.xdmf (ParaView: stem, bonds, cutter), curve.csv, summary.csv\n", dir.c_str());
   return 0;
@@ -253,7 +261,8 @@ int run_scenario(const RunArgs& a) {
   install_signal_handlers();
   if (!a.rate_check) {
     auto r = run_lab_once(setup, dir, name, reader.text());
-    print_lab(setup, r, dir);
+    const RunStamp stamp = stamp_of(reader);
+    print_lab(setup, r, dir, &stamp);
     return r.interrupted ? 130 : 0;
   }
   // Quasi-static check: the same scenario at half the loading speed (and twice the ramp time,

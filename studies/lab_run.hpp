@@ -4,6 +4,7 @@
 #include <string>
 
 #include "stem/lab_test.hpp"
+#include "studies/run_stamp.hpp"
 
 namespace studies {
 
@@ -15,7 +16,9 @@ stem::LabResult run_lab_once(const stem::LabSetup& setup, const std::string& out
 // The physical linear-phase slope (N/m) where one is known (bending: from E), else 0.
 double reference_slope(const stem::LabSetup& s);
 std::string describe_rig(const stem::LabSetup& s);
-// Prints the result block and writes out_dir/summary.csv.
-void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::string& dir);
+// Prints the result block and writes out_dir/summary.csv (with the run's stamp, where given:
+// `stemcut run`'s, which the studies that resume runs compare).
+void print_lab(const stem::LabSetup& s, const stem::LabResult& r, const std::string& dir,
+               const RunStamp* stamp = nullptr);
 
 }  // namespace studies

@@ -95,7 +95,7 @@ int sweep(const BatchArgs& a) {
   std::printf("sweep: the test of %s, %zu factors x %d levels (one at a time) = %zu runs; target peak %.2f N, slope %.2f "
               "N/mm\n",
               scenario.c_str(), factors.size(), levels, runs.size(), target.peak, target.slope * 1e-3);
-  if (!execute_jobs(js, [](const Job& j) { return read_run_summary(j.dir).has_value(); }, jobs, a.job_list, "sweep",
+  if (!execute_jobs(js, [](const Job& j) { return scenario_run_done(j) && read_run_summary(j.dir).has_value(); }, jobs, a.job_list, "sweep",
                     "runs", "sweep"))
     return 0;
   int failed = 0;

@@ -56,7 +56,7 @@ std::string signed_pct(double v) {
 
 int validate(const ValidateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> files, labels;
+  std::vector<std::string> labels;
   for (const auto& t : stem::lab_tests()) labels.push_back(t.label);
   for (const auto& o : a.only)
     if (std::find(labels.begin(), labels.end(), o) == labels.end()) {
@@ -64,20 +64,21 @@ int validate(const ValidateArgs& a) {
       for (const auto& l : labels) list += (list.empty() ? "" : ", ") + l;
       throw sim::UserError("validate --only: '" + o + "' is not a lab test (" + list + ")");
     }
-  for (const auto& l : labels)
-    if (a.only.empty() || std::find(a.only.begin(), a.only.end(), l) != a.only.end()) files.push_back(l + ".toml");
-  const auto rows7 = scenario::read_table7(a.reference.empty() ? a.scenarios + "/reference/table7_physical_tests.csv" : a.reference);
+  const std::string reference = validation_reference(a.scenarios, a.reference);
+  const auto rows7 = scenario::read_table7(reference);
   std::vector<TestRow> tests;
+  std::vector<RunStamp> stamps;  // what is validated: the stamp this validation writes (run_stamp.hpp)
   // Read and check every scenario before the first run: a typo must not cost minutes.
-  for (const auto& f : files) {
+  for (const auto& f : validation_scenario_files(a.scenarios, a.only)) {
     TestRow t;
-    t.scenario = a.scenarios + "/" + f;
+    t.scenario = f;
     scenario::ScenarioReader r(t.scenario);
     if (!a.parameters.empty()) r.overlay_parameters(a.parameters);
     t.name = r.string("run.name", std::string("run"));
     t.setup = scenario::read_lab_setup(r);
     r.check_all_used();
     t.text = r.text();
+    stamps.push_back(stamp_of(r));
     if (a.threads > 0) t.setup.solver.threads = a.threads;
     const auto it7 = rows7.find(stem::lab_test_name(t.setup.kind));
     const std::vector<scenario::PhysicalPoint> col = it7 == rows7.end() ? std::vector<scenario::PhysicalPoint>{} : it7->second;
@@ -92,7 +93,8 @@ int validate(const ValidateArgs& a) {
   }
   std::filesystem::create_directories(a.out);
   // Files of an earlier validation in this folder must not pass for this one's.
-  for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv", "validated_parameters.toml"})
+  for (const char* stale : {"validation.md", "validation.csv", "specimens.csv", "distribution.csv", "validated_parameters.toml",
+                            "validated_stamp.txt"})
     std::filesystem::remove(std::filesystem::path(a.out) / stale);
   for (const auto& t : tests) std::filesystem::remove(std::filesystem::path(a.out) / (t.name + ".png"));
   install_signal_handlers();
@@ -221,6 +223,7 @@ int validate(const ValidateArgs& a) {
   if (!a.parameters.empty())
     std::filesystem::copy_file(a.parameters, a.out + "/validated_parameters.toml",
                                std::filesystem::copy_options::overwrite_existing);
+  write_validation_stamp(a.out, validation_stamp(reference, stamps));
   std::printf("\n%s", md.str().c_str());
   std::printf("\nwrote %s/validation.md, validation.csv%s\n", a.out.c_str(),
               a.per_specimen ? ", specimens.csv, distribution.csv" : "");

@@ -1,6 +1,6 @@
 #!/bin/sh
 # stemcut calibrate end to end on the reduced scenarios: the whole sequence runs and reports;
-# a second invocation resumes (redoes no run); --job-list writes one command per run instead of
+# a second invocation resumes (redoes no run, but one whose stamp is stale); --job-list writes one command per run instead of
 # running, and a run whose result is broken is reported and excluded.
 set -eu
 exe="$1"; out="$2"
@@ -14,6 +14,14 @@ grep -q "## Optimum" "$out/report.md" || { echo "no optimum in the report"; exit
 "$exe" calibrate scenarios/tests/reduced/calibrate.toml --out "$out" > "$out.log2" 2>&1
 n=$(grep -c "already done (resumed)" "$out.log2")
 [ "$n" -eq 41 ] || { echo "expected 41 resumed runs, got $n"; cat "$out.log2"; exit 1; }
+# a run whose stamp is not of the scenario written there now (as after a change to the file's
+# ranges) is run again, the others resumed
+sed -i 's/^inputs,[0-9a-f]*,/inputs,0000000000000000,/' "$out/screening/002/summary.csv"
+"$exe" calibrate scenarios/tests/reduced/calibrate.toml --out "$out" > "$out.log2b" 2>&1
+grep -q "screening/002: run again: its inputs (scenario, parameters, --set, meshes) changed since its run" "$out.log2b" ||
+  { echo "the stale run was not redone"; cat "$out.log2b"; exit 1; }
+n=$(grep -c "already done (resumed)" "$out.log2b")
+[ "$n" -eq 40 ] || { echo "expected 40 resumed runs, got $n"; cat "$out.log2b"; exit 1; }
 # a run that fails (its result deleted, a folder where its run.h5 must go) is reported and excluded
 rm "$out/central_composite/003/summary.csv" "$out/central_composite/003/run.h5"
 mkdir "$out/central_composite/003/run.h5"
