@@ -26,6 +26,47 @@ std::vector<double> cutting_curve_row(const CuttingSample& c) {
           c.cutter_rpm,   c.motor_torque, c.belt_force,   c.carriage_speed, static_cast<double>(c.intact_bonds)};
 }
 
+namespace {
+// The blade's nearest approach to the stem's surface, over its mesh's vertices that lie along the
+// stem: the least distance from the stem's axis less its radius, and the direction (in the cross
+// section) to that vertex.
+struct Approach {
+  double clearance = INFINITY;  // m
+  sim::Vec3 outward = sim::Vec3::UnitY();
+};
+Approach nearest_approach(const CuttingSetup& S, const CutterPlacement& p) {
+  const sim::Quat q = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), p.axis);  // as the wall is posed
+  Approach a;
+  for (const auto& v : S.cutter_mesh->vertices()) {
+    const sim::Vec3 w = p.centre + q * v;
+    if (std::abs(w.x()) > 0.5 * S.geometry.length) continue;
+    const double r = std::hypot(w.y(), w.z());
+    if (r - 0.5 * S.geometry.diameter < a.clearance) {
+      a.clearance = r - 0.5 * S.geometry.diameter;
+      a.outward = r > 0 ? sim::Vec3(0, w.y() / r, w.z() / r) : sim::Vec3::UnitY();
+    }
+  }
+  return a;
+}
+
+// Head on, the rim point on the radius through the stem's axis is the blade's nearest point to
+// the stem. Tilted and at a radial angle it need not be: the disc's plane cuts the stem in an
+// ellipse longer than the stem is wide, and the faces' ellipses lie off the mid-plane's along it
+// (by the half thickness x tan(tilt) x sin(angle)), so a vertex can come nearer than
+// approach_gap, or start inside the stem (tilt 30 and 40 degrees radial, tests/test_cutter.cpp).
+// The cutter is then moved back along its line of approach until none is nearer.
+void keep_blade_clear(const CuttingSetup& S, CutterPlacement& p, const sim::Vec3& toward) {
+  for (int k = 0; k < 50; ++k) {
+    const Approach a = nearest_approach(S, p);
+    const double deficit = S.approach_gap - a.clearance;
+    if (!(deficit > 1e-9)) return;  // within a nanometre: head-on placements stay as they were
+    const double along = std::max(0.1, toward.dot(a.outward));  // clearance gained per metre moved
+    p.centre += (deficit / along) * toward;
+    p.contact_point += (deficit / along) * toward;
+  }
+}
+}  // namespace
+
 CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   const double sign = S.flat_face_to_stubble ? 1.0 : -1.0;
   CutterPlacement p;
@@ -39,6 +80,7 @@ CutterPlacement place_cutter(const CuttingSetup& S, double R) {
   const sim::Vec3 toward = std::cos(S.radial_angle) * feed - std::sin(S.radial_angle) * across;  // axis to the centre
   p.contact_point = sim::Vec3(S.cut_position, 0, 0) + (0.5 * S.geometry.diameter + S.approach_gap) * toward;
   p.centre = p.contact_point + R * toward;
+  if (S.cutter_mesh) keep_blade_clear(S, p, toward);
   return p;
 }
 

@@ -64,7 +64,9 @@ struct CuttingSetup {
 // Where the cutter sits: its centre and spin axis (world), for a stem along x centred at the
 // origin, fed along +y. The radius at `radial_angle` round the disc from the line of feed passes
 // through the stem's axis (in the cut plane), and its rim point, the rim's nearest to the axis,
-// lies `approach_gap` from the stem's surface.
+// lies `approach_gap` from the stem's surface. With the setup's cutter mesh, no vertex of the
+// blade along the stem is nearer its surface than `approach_gap` either: where one would be (a
+// tilted blade at a radial angle), the cutter is moved back along the same radius until none is.
 struct CutterPlacement {
   sim::Vec3 centre, axis;
   sim::Vec3 contact_point;  // that rim point

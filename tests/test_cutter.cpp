@@ -135,3 +135,54 @@ TEST_CASE("Cutter placement: the radius at the radial angle passes through the s
     }
   }
 }
+
+TEST_CASE("Cutter placement with the blade's mesh: no vertex starts nearer the stem than approach_gap, tilted at a radial angle too, and head on nothing moves", "[cutter][cutting]") {
+  machine::CuttingSetup s;
+  s.geometry.diameter = 6e-3;
+  s.geometry.length = 100e-3;
+  s.cut_position = -20e-3;
+  s.approach_gap = 0.5e-3;
+  s.cutter_mesh = sim::load_mesh("meshes/cutter_d400_t3_bevel25.obj", 1e-3, true);
+  double R = 0;
+  for (const auto& v : s.cutter_mesh->vertices()) R = std::max(R, std::hypot(v.x(), v.y()));
+  // the nearest approach of the posed mesh's vertices to the 3 mm surface, as the wall is posed
+  auto nearest = [&](const machine::CutterPlacement& p) {
+    const sim::Quat q = sim::Quat::FromTwoVectors(sim::Vec3::UnitZ(), p.axis);
+    double c = 1e300;
+    for (const auto& v : s.cutter_mesh->vertices()) {
+      const sim::Vec3 w = p.centre + q * v;
+      if (std::abs(w.x()) <= 50e-3) c = std::min(c, std::hypot(w.y(), w.z()) - 3e-3);
+    }
+    return c;
+  };
+  bool moved_some = false;
+  for (double tilt : {0.0, 10.0, 30.0}) {
+    for (double deg : {0.0, 20.0, 40.0}) {
+      for (bool flat : {true, false}) {
+        s.radial_angle = deg * sim::kPi / 180;
+        s.tilt = tilt * sim::kPi / 180;
+        s.flat_face_to_stubble = flat;
+        machine::CuttingSetup bare = s;
+        bare.cutter_mesh = nullptr;
+        const auto analytic = machine::place_cutter(bare, R), p = machine::place_cutter(s, R);
+        INFO("radial " << deg << " tilt " << tilt << " " << (flat ? "flat" : "bevel") << " analytic " << nearest(analytic) * 1e3
+                       << " mm placed " << nearest(p) * 1e3 << " mm");
+        CHECK(nearest(p) >= 0.5e-3 - 1e-9);
+        if (nearest(analytic) >= 0.5e-3 - 1e-9) {
+          CHECK(p.centre == analytic.centre);  // clear already (head on always: the rim's point is the nearest): bit for bit
+        } else {
+          CHECK(nearest(p) <= 0.5e-3 + 1e-6);  // moved back no further than it needs
+          // on the same radius through the stem's axis, further out
+          CHECK((p.centre - analytic.centre).cross(analytic.centre - analytic.contact_point).norm() < 1e-12);
+          CHECK((p.centre - analytic.centre).dot(analytic.centre - analytic.contact_point) > 0);
+        }
+        if (tilt == 0) CHECK(p.centre == analytic.centre);
+        if (nearest(analytic) < 0) moved_some = true;
+      }
+    }
+  }
+  // the case the correction is for: tilted 30 degrees at 40 degrees radial, bevel to the stubble,
+  // the analytic placement's blade starts 0.23 mm inside the stem
+  CHECK(moved_some);
+}
+
