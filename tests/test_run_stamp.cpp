@@ -38,7 +38,7 @@ TEST_CASE("a run's stamp follows its resolved document and the contents of the f
   fs::remove(mesh);
 }
 
-TEST_CASE("a run is current only when finished, by this simulator, of these inputs; a stale one is cleared", "[stamp]") {
+TEST_CASE("a run is current only when finished, by this simulator, of these inputs, and a stale one is cleared", "[stamp]") {
   const fs::path d = fs::temp_directory_path() / "stemcut_stamp_run";
   fs::remove_all(d);
   const studies::RunStamp now{studies::simulator_stamp(), "0123456789abcdef"};
