@@ -19,6 +19,7 @@
 
 #include "app/commands.hpp"
 #include "sim/bond_kernel.hpp"
+#include "sim/large_pages.hpp"
 #include "scenario/lab_scenario.hpp"
 #include "scenario/reader.hpp"
 #include "stem/lab_test.hpp"
@@ -79,12 +80,15 @@ int cmd_bench_scale(const BenchArgs& a) {
     csv = std::fopen(a.out.c_str(), "w");
     if (!csv) throw sim::UserError("--out " + a.out + ": cannot write");
     std::fprintf(csv, "particles,bonds,threads,steps,wall_s,ns_per_particle_step,bytes_per_sphere,heap_bytes_per_sphere,rebuild_ns_per_particle,"
-                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere,bond_prefetch,bond_stores,bond_outputs_streamed\n");
+                      "rebuild_share_at_1_per_100_steps,code_bytes_per_sphere,bond_prefetch,bond_stores,bond_outputs_streamed,large_pages\n");
   }
   std::printf("stemcut bench --scale: free stems of the packing of %s, grown in diameter and length\n", a.scenario.c_str());
-  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s %20s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
+  std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s %20s %12s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
               "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph", "prefetch",
-              "output stores");
+              "output stores", "large pages");
+  std::vector<bool> large_pages;
+  for (const auto& v : a.large_pages) large_pages.push_back(v == "on");
+  if (large_pages.empty()) large_pages.push_back(sim::large_pages());
   // Per thread count, the four stems are built (and their memory measured) one after the other,
   // then stepped in kRounds rounds, each round a share of every stem's steps in turn: a machine
   // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
@@ -99,11 +103,15 @@ int cmd_bench_scale(const BenchArgs& a) {
       int n = 0;
       long steps = 0;
       double bytes = 0, heap = 0, code = 0;
+      bool large_pages = true;   // its arrays of 2 MiB or more on large pages (sim/large_pages.hpp)
       std::vector<double> wall;  // s, per prefetch setting
     };
-    std::vector<Stem> stems(n_sizes);
-    for (int q = 0; q < n_sizes; ++q) {
-      const Size& z = sizes[q];
+    // each size once per --large-pages setting, the copies built one after the other
+    const int n_pages = static_cast<int>(large_pages.size());
+    std::vector<Stem> stems(n_sizes * n_pages);
+    for (int q = 0; q < n_sizes * n_pages; ++q) {
+      const Size& z = sizes[q / n_pages];
+      sim::set_large_pages(large_pages[q % n_pages]);
       stem::LabSetup setup = base;
       if (z.rings > 0) {
         setup.geometry.rings.clear();
@@ -120,6 +128,7 @@ int cmd_bench_scale(const BenchArgs& a) {
       const Resident rss0 = resident_bytes();
       const double heap0 = heap_in_use_bytes();
       Stem& st = stems[q];
+      st.large_pages = large_pages[q % n_pages];
       st.rig = stem::start_stem_rig(setup);
       sim::Simulation& s = *st.rig.sim;
       s.prepare();
@@ -134,6 +143,7 @@ int cmd_bench_scale(const BenchArgs& a) {
       st.heap = (heap_in_use_bytes() - heap0) / st.n;
       st.code = (rss1.file - rss0.file) / st.n;
     }
+    sim::set_large_pages(true);
     // Several kernel settings (--bond-prefetch x --bond-stores) take turns within each round,
     // their order turned by one each round: the same drift again, so that settings compare as
     // sizes do.
@@ -164,12 +174,13 @@ int cmd_bench_scale(const BenchArgs& a) {
         const char* stores = sim::bond_output_stores_name(settings[d].stores);
         const bool streamed = sim::streams_bond_outputs(s.bond_model.size());
         const std::string stores_col = std::string(stores) + (streamed ? " (streamed)" : " (cached)");
-        std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f %9ld %20s\n", n, s.bond_model.size(), t,
-                    st.steps, st.wall[d], ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code, prefetch, stores_col.c_str());
+        const char* pages = st.large_pages ? "on" : "off";
+        std::printf("%10d %9d %7d %6ld %9.2f %14.1f %14.0f %12.0f %14.1f %13.1f %% %12.0f %9ld %20s %12s\n", n, s.bond_model.size(), t,
+                    st.steps, st.wall[d], ns, st.bytes, st.heap, rebuild_ns, 100 * share, st.code, prefetch, stores_col.c_str(), pages);
         std::fflush(stdout);
         if (csv)
-          std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f,%ld,%s,%d\n", n, s.bond_model.size(), t, st.steps,
-                       st.wall[d], ns, st.bytes, st.heap, rebuild_ns, share, st.code, prefetch, stores, streamed ? 1 : 0);
+          std::fprintf(csv, "%d,%d,%d,%ld,%.4f,%.2f,%.1f,%.1f,%.2f,%.5f,%.1f,%ld,%s,%d,%s\n", n, s.bond_model.size(), t, st.steps,
+                       st.wall[d], ns, st.bytes, st.heap, rebuild_ns, share, st.code, prefetch, stores, streamed ? 1 : 0, pages);
       }
   }
   BondKernelSetting{}.apply();

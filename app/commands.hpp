@@ -18,6 +18,9 @@ struct BenchArgs {
   // How the kernel writes its outputs ("automatic", "cached", "streamed": sim/bond_kernel.hpp),
   // each a configuration of its own, with every prefetch distance; default: automatic.
   std::vector<std::string> bond_stores;
+  // --scale: "on", "off": each stem built with its large arrays on 2 MiB pages or not
+  // (sim/large_pages.hpp), both stepped in the same rounds; default: on only.
+  std::vector<std::string> large_pages;
   std::string scenario = "scenarios/bending.toml";
   bool scale = false;  // stems of 1.7e3 to 1e6 spheres (app/bench_scale.cpp)
   std::string out;     // --scale: the table as CSV

@@ -119,6 +119,10 @@ int main(int argc, char** argv) {
                       "how the bond kernel writes its outputs, one configuration each (with every --bond-prefetch): automatic "
                       "(the default: streamed from 131072 bonds on), cached, streamed (non-temporal stores)")
       ->check(CLI::IsMember({"automatic", "cached", "streamed"}));
+  c_bench->add_option("--large-pages", bench.large_pages,
+                      "with --scale: on, off: each stem built with its arrays of 2 MiB or more on large pages (the default: "
+                      "on) or not, both stepped in the same rounds")
+      ->check(CLI::IsMember({"on", "off"}));
   c_bench->add_option("--bond-lanes", bench.bond_lanes, "bond kernel builds to run: 1 (scalar), 4 (AVX2), 8 (AVX-512) (default: the widest this CPU has)");
   c_bench->add_option("--scenario", bench.scenario, "the stem and rig to step (default: scenarios/bending.toml, from the repository root)");
   c_bench->add_flag("--scale", bench.scale, "stems of about 1.7e3, 1.3e4, 1e5 and 1e6 spheres: ns per particle-step, memory per sphere, rebuild cost");
@@ -189,6 +193,7 @@ int main(int argc, char** argv) {
       if (bench.scale && (c_bench->count("--steps") > 0 || c_bench->count("--warmup") > 0))
         throw sim::UserError("bench --scale: --steps and --warmup do not apply (each size runs about 2e7 particle-steps)");
       if (!bench.scale && !bench.out.empty()) throw sim::UserError("bench --out: only with --scale");
+      if (!bench.scale && !bench.large_pages.empty()) throw sim::UserError("bench --large-pages: only with --scale");
       for (long d : bench.bond_prefetch) sim::check_bond_prefetch(d);  // each value checked before any run
       for (const std::string& m : bench.bond_stores) sim::parse_bond_output_stores(m);
       return bench.scale ? app::cmd_bench_scale(bench) : app::cmd_bench(bench);

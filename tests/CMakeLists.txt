@@ -4,7 +4,7 @@ add_executable(stemcut_tests
   test_balance.cpp test_lab.cpp test_refined_band.cpp test_doe.cpp test_joint.cpp test_job_queue.cpp test_cutter.cpp test_bench.cpp
   test_coupling.cpp test_cutting.cpp test_mass_properties.cpp test_clamp.cpp
   test_section_quality.cpp test_grain.cpp test_gap.cpp test_diagnosis.cpp test_simulator_spread.cpp test_findings.cpp test_mass_scaling.cpp
-  test_spin_rebuild.cpp test_coast.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp test_run_stamp.cpp)
+  test_spin_rebuild.cpp test_coast.cpp test_allocation.cpp test_bond_kernel.cpp test_studies.cpp test_run_stamp.cpp test_large_pages.cpp)
 target_link_libraries(stemcut_tests PRIVATE stemcut_studies stemcut_scenario stemcut_machine Catch2::Catch2)
 # Tests read scenarios/ relative to the repository root.
 # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing empty
@@ -56,6 +56,10 @@ add_test(NAME cli.missing_scenario_is_one_clear_error
 add_test(NAME cli.bench_unknown_bond_stores_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bond-stores: bogus not in .automatic,cached,streamed."
           ${PROJECT_BINARY_DIR}/stemcut bench --bond-stores bogus
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.bench_large_pages_without_scale_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "bench --large-pages: only with --scale"
+          ${PROJECT_BINARY_DIR}/stemcut bench --large-pages off
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.unknown_option_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "The following argument was not expected: --no-such-option"
