@@ -86,9 +86,10 @@ int cmd_bench_scale(const BenchArgs& a) {
   std::printf("%10s %9s %7s %6s %9s %14s %14s %12s %14s %14s %12s %9s %20s %12s\n", "spheres", "bonds", "threads", "steps", "wall (s)",
               "ns/particle-step", "anon RSS B/sph", "heap B/sph", "rebuild ns/p", "rebuild share", "code B/sph", "prefetch",
               "output stores", "large pages");
+  const bool large_pages_before = sim::large_pages();
   std::vector<bool> large_pages;
   for (const auto& v : a.large_pages) large_pages.push_back(v == "on");
-  if (large_pages.empty()) large_pages.push_back(sim::large_pages());
+  if (large_pages.empty()) large_pages.push_back(large_pages_before);
   // Per thread count, the four stems are built (and their memory measured) one after the other,
   // then stepped in kRounds rounds, each round a share of every stem's steps in turn: a machine
   // whose speed drifts during the bench (another tenant's load on a shared host) then slows every
@@ -143,7 +144,7 @@ int cmd_bench_scale(const BenchArgs& a) {
       st.heap = (heap_in_use_bytes() - heap0) / st.n;
       st.code = (rss1.file - rss0.file) / st.n;
     }
-    sim::set_large_pages(true);
+    sim::set_large_pages(large_pages_before);
     // Several kernel settings (--bond-prefetch x --bond-stores) take turns within each round,
     // their order turned by one each round: the same drift again, so that settings compare as
     // sizes do.

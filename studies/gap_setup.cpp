@@ -405,7 +405,8 @@ bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims,
     }
   }
   auto done = [&](const calibration::Job& j) {
-    if (fs::path(j.dir).filename() == kCuttingTest)  // the same parameters (the folder's key), run to its end, stamped so
+    // the cut: its parameters are the folder's key; done when finished with the stamp it would write now
+    if (fs::path(j.dir).filename() == kCuttingTest)
       return resume_run(j.id, j.dir,
                         expected_run_stamp(c.cutting, (fs::path(j.dir).parent_path() / "parameters.toml").string(), c.cutting_set));
     const std::string params = j.dir + "/parameters.toml";
