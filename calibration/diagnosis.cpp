@@ -573,6 +573,16 @@ std::string separating_measurement(const EffectFit& a, const EffectFit& b, const
 
 }  // namespace
 
+double misfit_of_curves(const std::map<std::string, Curve>& curves, const DiagnosisInput& in) {
+  Prediction p;
+  for (const auto& [test, c] : curves) p[test] = curve_feature_values(c, in.features);
+  return misfit(p, in.observations);
+}
+
+bool check_is_rough(const SimulatorCheck& c, double threshold) {
+  return c.simulated_misfit > 2 * c.surrogate_misfit && c.simulated_misfit - c.surrogate_misfit > threshold;
+}
+
 Diagnosis diagnose(const DiagnosisInput& in) {
   if (in.observations.empty()) throw sim::UserError("the gap diagnosis: no measured feature to compare");
   for (const auto* e : in.effects)

@@ -102,6 +102,23 @@ struct EffectFit {
   std::vector<double> coordinates;   // the fit in the parameters' coordinates (a warm start for pairs)
 };
 
+// A simulator check at a material effect's fitted optimum (studies/gap_setup.cpp runs them): the
+// misfit the surrogate gave there before the simulation, and the simulator's own there after it.
+// Where they differ by much, the misfit is rough between the simulated points (the crack takes
+// another path a few per cent away) and the fitted magnitude is the surrogate's reading of it.
+struct SimulatorCheck {
+  std::string effect;
+  int round = 0;
+  std::vector<ParameterEstimate> at;  // the checked point, printed units (lo, hi unused)
+  double surrogate_misfit = 0, simulated_misfit = 0;
+};
+// The misfit of simulated curves as they are, with no transform (a material effect's level).
+double misfit_of_curves(const std::map<std::string, Curve>& curves, const DiagnosisInput& in);
+// A check that says the misfit is rough: the simulator's J more than twice the surrogate's, and
+// beyond it by more than `threshold` (the gap test's chi-square 95 %, so that noise-sized
+// differences near a good fit do not count).
+bool check_is_rough(const SimulatorCheck& c, double threshold);
+
 // Why the gap test calls a gap: J_base beyond chi-square 95 % of n; a transform of the curve (a
 // smooth function of its parameters) strongly better than none; or a material effect strongly
 // better than none where one feature is far off. `none`: no gap.
@@ -123,6 +140,7 @@ struct Diagnosis {
   std::vector<std::string> answer_members;
   std::string separation;             // for a tie: which measurement would separate them
   Prediction base_prediction;
+  std::vector<SimulatorCheck> checks;  // filled by the study that ran them, in order
 };
 
 Diagnosis diagnose(const DiagnosisInput& in);

@@ -24,13 +24,15 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
-std::string parameters_text(const calibration::EffectFit& f) {
+std::string point_text(const std::vector<calibration::ParameterEstimate>& at) {
   std::string s;
-  for (const auto& p : f.parameters)
+  for (const auto& p : at)
     s += (s.empty() ? "" : "; ") + p.name + (p.test.empty() ? "" : "[" + p.test + "]") + " = " + num(p.value) +
          (p.unit == "-" ? "" : " " + p.unit);
   return s;
 }
+
+std::string parameters_text(const calibration::EffectFit& f) { return point_text(f.parameters); }
 
 std::string interval_text(const calibration::EffectFit& f) {
   std::string s;
@@ -104,6 +106,41 @@ const calibration::EffectFit* answer_fit(const calibration::Diagnosis& d) {
     if (r.name == d.answer_members.front()) return &r;
   return nullptr;
 }
+
+namespace {
+
+// The simulator's checks at the material optima (checks.csv, and a section of diagnosis.md): what
+// the surrogate's misfit was there and what the simulator gave. Where the answer's own last check
+// is rough, its magnitude is the surrogate's reading of a misfit that is not smooth at that scale.
+void write_checks(const std::string& out, const calibration::Diagnosis& d, const calibration::EffectFit* chosen,
+                  std::ostringstream& md) {
+  std::ofstream csv(out + "/checks.csv");
+  csv << "round,effect,point,surrogate_misfit,simulated_misfit,rough\n";
+  for (const auto& c : d.checks)
+    csv << c.round << "," << c.effect << "," << quoted(point_text(c.at)) << "," << num(c.surrogate_misfit) << ","
+        << num(c.simulated_misfit) << "," << (calibration::check_is_rough(c, d.threshold) ? 1 : 0) << "\n";
+  if (!csv) throw sim::UserError(out + "/checks.csv: cannot write");
+  if (d.checks.empty()) return;
+  md << "\nThe simulator's checks at the material optima (checks.csv): the misfit the surrogate gave at each "
+        "fitted optimum, and the simulator's own there. Rough: the simulator's more than twice the surrogate's and "
+        "beyond it by more than the chi-square threshold.\n\n"
+        "| round | effect | checked at | J, surrogate | J, simulator | rough |\n|---|---|---|---|---|---|\n";
+  for (const auto& c : d.checks)
+    md << "| " << c.round << " | " << c.effect << " | " << point_text(c.at) << " | " << num(c.surrogate_misfit) << " | "
+       << num(c.simulated_misfit) << " | " << (calibration::check_is_rough(c, d.threshold) ? "yes" : "no") << " |\n";
+  const calibration::SimulatorCheck* last = nullptr;
+  if (chosen)
+    for (const auto& c : d.checks)
+      if (c.effect == chosen->name) last = &c;
+  if (last && calibration::check_is_rough(*last, d.threshold))
+    md << "\n**The misfit is rough where " << chosen->name << " was fitted**: at its last check the simulator gave J "
+       << num(last->simulated_misfit) << " where the surrogate gave " << num(last->surrogate_misfit)
+       << ". Between simulated points a few per cent apart the crack takes another path, so the fitted "
+          "magnitude and its interval are the surrogate's reading: the effect is named with confidence, its "
+          "size less so than the interval says.\n";
+}
+
+}  // namespace
 
 std::string write_diagnosis(const std::string& out, const calibration::DiagnosisInput& in, const calibration::Diagnosis& d,
                             const std::string& header) {
@@ -236,6 +273,7 @@ std::string write_diagnosis(const std::string& out, const calibration::Diagnosis
       md << "\n";
     }
   }
+  write_checks(out, d, chosen, md);
   md << "\n## 3. How far it shrinks\n\n";
   auto shrink = [&](const calibration::EffectFit& f) {
     md << "With " << f.name << ": the fitted misfit falls by " << sim::fmt("%.0f", fall_pct(f.misfit_before, f.misfit_after))

@@ -491,8 +491,10 @@ std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, c
                                                            int jobs, const std::string& job_list, const std::string& command,
                                                            const std::string& tag) {
   calibration::Diagnosis d = calibration::diagnose(in);
+  std::vector<calibration::SimulatorCheck> records;  // every check, what the surrogate said there and what the simulator gave
   for (int round = 1; round <= c.checks; ++round) {
     std::vector<GapSimulation> checks;
+    std::vector<calibration::SimulatorCheck> proposed;
     // Every material effect that lowers the misfit at all, not only the best few: a surrogate's
     // error can rank the true effect low (a softening fitted between brittle and its prior's
     // end), and only its check can lift it.
@@ -516,12 +518,19 @@ std::optional<calibration::Diagnosis> diagnose_with_checks(const GapConfig& c, c
       for (const auto& lv : in.levels[e.name]) known = known || near(lv.values);
       if (known) continue;
       checks.push_back(effect_simulation(c, cache, labels, e, v, tag + "check " + std::to_string(round) + " " + level_id(e, v)));
+      proposed.push_back({e.name, round, f.parameters, f.misfit_after, NAN});
     }
     if (checks.empty()) break;
     if (!run_simulations(c, checks, labels, jobs, job_list, command)) return std::nullopt;
-    for (const auto& s : checks) in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
+    for (size_t k = 0; k < checks.size(); ++k) {
+      const auto& s = checks[k];
+      in.levels[s.effect].push_back({s.values, read_simulated_curves(s.dir)});
+      proposed[k].simulated_misfit = calibration::misfit_of_curves(in.levels[s.effect].back().curves, in);
+      records.push_back(proposed[k]);
+    }
     d = calibration::diagnose(in);
   }
+  d.checks = records;
   return d;
 }
 

@@ -292,3 +292,24 @@ TEST_CASE("a thin gap: a diameter 1.5 % off, within chi-square over all the feat
   REQUIRE(d.answer == "diameter");
   CHECK(d.ranked.front().parameters.front().value == Approx(1.015).epsilon(0.005));
 }
+
+TEST_CASE("a simulator check: its misfit is the curves' own, and rough only when far above the surrogate's", "[diagnosis]") {
+  auto at = [](double ratio) { return peaks_scaled(std::sqrt(ratio / 0.05)); };
+  DiagnosisInput in = input_for(at(0.035), {"anisotropy"}, 3);
+  in.base = at(0.05);
+  in.base_values["anisotropy"] = {0.05, 0.05};
+  in.levels["anisotropy"] = {{{0.025, 0.05}, at(0.025)}, {{0.05, 0.008}, at(0.05)}};
+  observe(in, at(0.035), 3);
+  const Diagnosis dg = diagnose(in);
+  // the base's curves give the base's misfit; the truth's curves a misfit within the noise
+  REQUIRE(misfit_of_curves(in.base, in) == Approx(dg.base_misfit).epsilon(1e-12));
+  REQUIRE(misfit_of_curves(at(0.035), in) < dg.threshold);
+  REQUIRE(misfit_of_curves(at(0.035), in) < 0.01 * dg.base_misfit);
+  SimulatorCheck c{"anisotropy", 1, {}, 10, 15};
+  REQUIRE_FALSE(check_is_rough(c, dg.threshold));  // within twice the surrogate's
+  c.simulated_misfit = 10 + dg.threshold;           // beyond twice, but only by the threshold
+  REQUIRE_FALSE(check_is_rough(c, 2 * dg.threshold));
+  c.simulated_misfit = 10 + 3 * dg.threshold;
+  REQUIRE(check_is_rough(c, dg.threshold));
+  REQUIRE(dg.checks.empty());  // diagnose runs no simulation: the study fills them
+}
