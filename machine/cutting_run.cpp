@@ -162,6 +162,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
   const stem::SpecimenInfo specimen = stem::build_cylinder_specimen(s, S.geometry, S.materials, S.bond);
   if (hooks.on_note && !specimen.band.empty()) hooks.on_note(specimen.band);
+  if (hooks.on_note && !specimen.band_warning.empty()) hooks.on_note(specimen.band_warning);
   if (S.rate_sensitivity > 0) {
     s.bond_model.rate_sensitivity = S.rate_sensitivity;
     s.bond_model.rate_reference_time = S.rate_reference_time;

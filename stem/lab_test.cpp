@@ -122,6 +122,7 @@ LabResult run_lab(const LabSetup& setup, const RunOptions& opt) {
       m << "; lattice axial modulus (affine estimate) " << res.specimen.affine_axial_modulus << " Pa";
     log(m.str());
     if (!res.specimen.band.empty()) log(res.specimen.band);
+    if (!res.specimen.band_warning.empty()) log(res.specimen.band_warning);
     if (s.selective_scaling_report().listed > 0) log(s.selective_scaling_report().describe());
     log(describe_census(bond_census(s)));
     if (s.held_bond_count() > 0)

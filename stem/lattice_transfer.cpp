@@ -216,6 +216,18 @@ BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const Bon
   return b;
 }
 
+std::string band_toughness_warning(const BondSpec& given, double toughness_factor) {
+  const double lambda_T = given.softening * given.grain.softening.ratio;
+  if (!(toughness_factor > 1) || !(lambda_T > 1)) return "";
+  return "warning: the refined band follows the crack band rule (stem.band_fracture_energy = \"matched\") on a "
+         "stem whose splits soften (across-grain softening ratio lambda_T " + sim::fmt("%.3g", lambda_T) +
+         "), so the band's splits soften over " + sim::fmt("%.3g", lambda_T * toughness_factor) +
+         " x their elastic opening: a band that ductile was measured to crush instead of splitting (lambda_T 8, "
+         "17.7 in the band: compression 18 % above the coarse stem and no split; docs/machine.md, \"What that "
+         "check confounds, and the band's own response\"); stem.band_fracture_energy = \"brittle\" keeps the "
+         "given lambda_T in the band";
+}
+
 std::string describe_band(const Packing& p, const BandBonds& b) {
   std::ostringstream o;
   o.precision(4);

@@ -65,4 +65,14 @@ struct BandBonds {
 BandBonds band_bonds(const CylinderSpec& geo, const MaterialSpec& mat, const BondSpec& given);
 std::string describe_band(const Packing& p, const BandBonds& b);
 
+// A warning, or "" when there is none: the crack band rule (toughness_factor > 1) on a stem whose
+// splits already soften (lambda_T = given.softening x its across-grain ratio > 1) makes the
+// band's across-grain bonds soften over lambda_T x toughness_factor, and a band that ductile was
+// measured to crush at a plateau and densify instead of splitting (the crushing stem, lambda_T 8,
+// 17.7 in a 6-ring band: its radial compression 18 % above the coarse stem's peak and no split;
+// with stem.band_fracture_energy = "brittle" it split within 8 %; docs/machine.md, "What that
+// check confounds, and the band's own response"). The tough-fibre stem's lambda_T 1 (2.2 in the
+// band) split within 11 %.
+std::string band_toughness_warning(const BondSpec& given, double toughness_factor);
+
 }  // namespace stem

@@ -61,6 +61,7 @@ SpecimenInfo build_cylinder_specimen(sim::Simulation& s, const CylinderSpec& geo
   const BandBonds band = band_bonds(geo, mat, bond);
   SpecimenInfo info = build_specimen(s, p, area * geo.length, area, mat, bond, &band);
   info.band = describe_band(p, band);
+  info.band_warning = band_toughness_warning(bond, band.toughness_factor);
   // the joins are x interface_factor stiffer than the band's own bonds, and the band's spheres
   // on them would set the stable step of the whole stem (x 0.58 with 6 rings): their mass is
   // raised to the band's own limit instead (docs/stem.md, "The join's mass")

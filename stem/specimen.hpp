@@ -77,6 +77,7 @@ struct SpecimenInfo {
   double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
   double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
   std::string band;  // the refined band and its bond values, for the run log ("" = none)
+  std::string band_warning;  // stem::band_toughness_warning's, for the run log ("" = none)
 };
 
 // How many bonds of each family join each pair of tissues (for the run log and the tests).

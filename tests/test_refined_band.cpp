@@ -300,3 +300,18 @@ TEST_CASE("The band's join spheres carry the mass that keeps the band's own step
   // the cutting stem of 100 mm with its 6-ring band: 0.135 %, docs/stem.md)
   CHECK(rep.added_mass / rep.total_mass < 1e-2);
 }
+
+TEST_CASE("A band that follows the crack band rule on a stem whose splits soften is warned of", "[band]") {
+  stem::BondSpec ductile;
+  ductile.softening = 8;  // lambda_L
+  ductile.grain.softening.ratio = 1;  // lambda_T 8: the crushing stem's
+  stem::BondSpec tough = ductile;
+  tough.grain.softening.ratio = 1.0 / 8;  // lambda_T 1: the tough-fibre stem's splits snap
+  const double crack_band = 2.21;  // R / r of a 6-ring band
+  const std::string w = stem::band_toughness_warning(ductile, crack_band);
+  INFO(w);
+  CHECK(w.find("17.7") != std::string::npos);  // 8 x 2.21, the band's own lambda_T
+  CHECK(w.find("\"brittle\"") != std::string::npos);
+  CHECK(stem::band_toughness_warning(ductile, 1.0).empty());  // band_fracture_energy = "brittle"
+  CHECK(stem::band_toughness_warning(tough, crack_band).empty());
+}
