@@ -55,6 +55,9 @@ Approach nearest_approach(const CuttingSetup& S, const CutterPlacement& p) {
 // (by the half thickness x tan(tilt) x sin(angle)), so a vertex can come nearer than
 // approach_gap, or start inside the stem (tilt 30 and 40 degrees radial, tests/test_cutter.cpp).
 // The cutter is then moved back along its line of approach until none is nearer.
+// Vertices only: a rim segment of length l passing at r from the axis comes nearer than its ends
+// by at most sqrt(r^2 + l^2 / 4) - r, 9 um for the mesh's 0.5 mm segments at r = 3.5 mm, against
+// the 0.5 mm approach_gap.
 void keep_blade_clear(const CuttingSetup& S, CutterPlacement& p, const sim::Vec3& toward) {
   for (int k = 0; k < 50; ++k) {
     const Approach a = nearest_approach(S, p);
