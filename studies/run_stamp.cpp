@@ -67,12 +67,22 @@ bool run_is_current(const std::string& dir, const RunStamp& expected, std::strin
 }
 
 bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected) {
+  namespace fs = std::filesystem;
   std::string why;
   if (run_is_current(dir, expected, &why)) return true;
   if (why != "not finished") {
-    std::printf("  %s: run again: %s\n", job_id.c_str(), why.c_str());
+    // The finished run is kept, moved aside under its own stamp, rather than overwritten: it may
+    // have cost hours, and a rebuild that changed nothing it ran would otherwise lose it.
+    const auto v = read_summary_csv(dir);
+    std::string name = "superseded_" + (v.count("simulator") ? v.at("simulator") : std::string("unstamped")) + "_" +
+                       (v.count("inputs") ? v.at("inputs") : std::string("unstamped"));
+    fs::path aside = fs::path(dir) / name;
+    for (int k = 2; fs::exists(aside); ++k) aside = fs::path(dir) / (name + "_" + std::to_string(k));
+    fs::create_directories(aside);
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && e.path().filename() != "case.txt") fs::rename(e.path(), aside / e.path().filename());
+    std::printf("  %s: run again: %s (the old run moved to %s)\n", job_id.c_str(), why.c_str(), aside.string().c_str());
     std::fflush(stdout);
-    std::filesystem::remove(dir + "/summary.csv");
   }
   return false;
 }

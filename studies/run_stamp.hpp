@@ -34,8 +34,9 @@ RunStamp expected_run_stamp(const std::string& scenario, const std::string& para
 // ("not finished", "the simulator changed since its run", "its inputs changed since its run").
 bool run_is_current(const std::string& dir, const RunStamp& expected, std::string* why);
 // A study's `done` for the run JOB_ID in DIR: whether it is current. A finished run that is not
-// is said on stdout (with why) and its summary.csv removed, so that neither this study nor a redo
-// that fails takes the old results for the new run's.
+// is said on stdout (with why) and its files (all but case.txt) moved into
+// DIR/superseded_<its simulator>_<its inputs>/, so that neither this study nor a redo that fails
+// takes the old results for the new run's, and the old run is not lost.
 bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected);
 
 // `stemcut validate`'s stamp (DIR/validated_stamp.txt, written by the validation itself): the
