@@ -189,7 +189,7 @@ std::optional<RunSummary> read_run_summary(const std::string& dir) {
 
 bool scenario_run_done(const calibration::Job& j) {
   if (!fs::exists(j.dir + "/summary.csv")) return false;
-  return resume_run(j.id, j.dir, expected_run_stamp(j.dir + "/scenario.toml", "", {}));
+  return resume_run(j.id, j.dir, expected_run_stamp(j.dir + "/scenario.toml", "", {}), {"scenario.toml"});
 }
 
 calibration::Job validation_job(const std::string& id, const std::string& dir, const std::string& params,

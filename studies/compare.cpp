@@ -208,7 +208,7 @@ int compare(const BatchArgs& a) {
     }
   auto done = [&](const calibration::Job& j) {
     for (const auto& c : cases)
-      if (c.id == j.id) return resume_run(c.id, c.job.dir, c.stamp);
+      if (c.id == j.id) return resume_run(c.id, c.job.dir, c.stamp, {"case.txt"});
     return false;
   };
   if (!execute_jobs(js, done, jobs, a.job_list, "compare", "cutting runs", "compare")) return 0;

@@ -408,7 +408,8 @@ bool run_simulations(const GapConfig& c, const std::vector<GapSimulation>& sims,
     // the cut: its parameters are the folder's key; done when finished with the stamp it would write now
     if (fs::path(j.dir).filename() == kCuttingTest)
       return resume_run(j.id, j.dir,
-                        expected_run_stamp(c.cutting, (fs::path(j.dir).parent_path() / "parameters.toml").string(), c.cutting_set));
+                        expected_run_stamp(c.cutting, (fs::path(j.dir).parent_path() / "parameters.toml").string(), c.cutting_set),
+                        {});
     const std::string params = j.dir + "/parameters.toml";
     if (!validation_done(j.dir, params, expected_validation_stamp(params, c.scenarios, c.reference, lab_labels))) return false;
     const auto v = read_validation(j.dir);

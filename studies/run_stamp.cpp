@@ -66,7 +66,8 @@ bool run_is_current(const std::string& dir, const RunStamp& expected, std::strin
   return true;
 }
 
-bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected) {
+bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected,
+                const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
   std::string why;
   if (run_is_current(dir, expected, &why)) return true;
@@ -80,7 +81,8 @@ bool resume_run(const std::string& job_id, const std::string& dir, const RunStam
     for (int k = 2; fs::exists(aside); ++k) aside = fs::path(dir) / (name + "_" + std::to_string(k));
     fs::create_directories(aside);
     for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file() && e.path().filename() != "case.txt") fs::rename(e.path(), aside / e.path().filename());
+      if (e.is_regular_file() && std::find(inputs.begin(), inputs.end(), e.path().filename().string()) == inputs.end())
+        fs::rename(e.path(), aside / e.path().filename());
     std::printf("  %s: run again: %s (the old run moved to %s)\n", job_id.c_str(), why.c_str(), aside.string().c_str());
     std::fflush(stdout);
   }

@@ -34,10 +34,12 @@ RunStamp expected_run_stamp(const std::string& scenario, const std::string& para
 // ("not finished", "the simulator changed since its run", "its inputs changed since its run").
 bool run_is_current(const std::string& dir, const RunStamp& expected, std::string* why);
 // A study's `done` for the run JOB_ID in DIR: whether it is current. A finished run that is not
-// is said on stdout (with why) and its files (all but case.txt) moved into
-// DIR/superseded_<its simulator>_<its inputs>/, so that neither this study nor a redo that fails
-// takes the old results for the new run's, and the old run is not lost.
-bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected);
+// is said on stdout (with why) and its files moved into DIR/superseded_<its simulator>_<its
+// inputs>/, so that neither this study nor a redo that fails takes the old results for the new
+// run's, and the old run is not lost. `inputs`: the files of DIR that the study wrote for the new
+// run (compare's case.txt, a calibration's scenario.toml), left in place.
+bool resume_run(const std::string& job_id, const std::string& dir, const RunStamp& expected,
+                const std::vector<std::string>& inputs);
 
 // `stemcut validate`'s stamp (DIR/validated_stamp.txt, written by the validation itself): the
 // simulator, and the reference table it takes specimens from and every lab scenario it runs as

@@ -56,13 +56,13 @@ TEST_CASE("a run is current only when finished, by this simulator, of these inpu
   CHECK(why.find("its inputs") == 0);
   write_summary(d, "simulator," + now.simulator + ",,-,\ninputs,0123456789abcdef,,-,\n");
   CHECK(studies::run_is_current(d.string(), now, &why));
-  CHECK(studies::resume_run("r", d.string(), now));
+  CHECK(studies::resume_run("r", d.string(), now, {"case.txt"}));
   CHECK(fs::exists(d / "summary.csv"));
   // stale: not taken, and its summary gone, so that a failed redo cannot pass for done; the old
-  // run kept aside under its stamp, case.txt (the study's own) left in place
+  // run kept aside under its stamp, the study's input for the new run (here case.txt) left in place
   std::ofstream(d / "run.h5") << "an old run";
   std::ofstream(d / "case.txt") << "the case";
-  CHECK_FALSE(studies::resume_run("r", d.string(), {now.simulator, "fedcba9876543210"}));
+  CHECK_FALSE(studies::resume_run("r", d.string(), {now.simulator, "fedcba9876543210"}, {"case.txt"}));
   CHECK_FALSE(fs::exists(d / "summary.csv"));
   CHECK_FALSE(fs::exists(d / "run.h5"));
   CHECK(fs::exists(d / "case.txt"));
@@ -71,7 +71,7 @@ TEST_CASE("a run is current only when finished, by this simulator, of these inpu
   CHECK(fs::exists(aside / "run.h5"));
   // a second stale run of the same stamp goes beside the first, not over it
   write_summary(d, "simulator," + now.simulator + ",,-,\ninputs,0123456789abcdef,,-,\n");
-  CHECK_FALSE(studies::resume_run("r", d.string(), {now.simulator, "fedcba9876543210"}));
+  CHECK_FALSE(studies::resume_run("r", d.string(), {now.simulator, "fedcba9876543210"}, {"case.txt"}));
   CHECK(fs::exists(d / ("superseded_" + now.simulator + "_0123456789abcdef_2") / "summary.csv"));
   fs::remove_all(d);
 }
