@@ -147,13 +147,17 @@ void check_cutting_setup(const CuttingSetup& S) {
   const stem::BandSpec& band = S.geometry.band;
   if (band.present()) {
     const stem::Packing packing = stem::pack_cylinder(S.geometry);
-    // the band spans whole coarse layers, so it can reach past its nominal start into the jaws
-    // (the scenario's own check is on the nominal start)
-    if (packing.band_lo < jaws_end - 1e-12)
+    // The band may run into the jaws: a tear along the grain then ends at the jaws' edge, as in
+    // the rig, and not at the band's join zone, which never breaks (docs/machine.md, "The band
+    // into the jaws"). Rigid jaws hold each sphere in place, whatever its size; compliant pads
+    // are a spring per sphere (sim/clamp.hpp), which the band's many smaller spheres would make
+    // stiffer than the coarse stem's.
+    if (packing.band_lo < jaws_end - 1e-12 && S.clamp_stiffness > 0)
       throw sim::UserError("cutting run: the refined band, rounded out to whole coarse layers, starts at x " +
                            sim::fmt("%.4g", packing.band_lo * 1e3) + " mm, inside the clamp's jaws (to x " +
-                           sim::fmt("%.4g", jaws_end * 1e3) + " mm): narrow stem.band_width or move stem.band_centre "
-                           "toward the cut");
+                           sim::fmt("%.4g", jaws_end * 1e3) + " mm), whose pads are compliant (cutting.clamp_stiffness_N_per_m " +
+                           sim::fmt("%g", S.clamp_stiffness) + ", a spring per sphere): with compliant pads the band must "
+                           "end above the jaws (narrow stem.band_width or move stem.band_centre toward the cut)");
     const double lo = packing.band_lo + 2 * packing.band_layer_pitch, hi = packing.band_hi - 2 * packing.band_layer_pitch;
     if (!(lo <= S.cut_position - blade_reach && hi >= S.cut_position + blade_reach))
       throw sim::UserError("cutting run: the refined band's breakable part (x " + sim::fmt("%.4g", lo * 1e3) + " to " +

@@ -324,9 +324,6 @@ machine::CuttingSetup read_cutting_setup(ScenarioReader& r) {
     r.fail("cutting.top_clamp_length", "", "the top clamp must end above the cut plane (stem to " + mm(half_length) +
                                                ", cut_position " + mm(c.cut_position) + ")");
   const stem::BandSpec& band = c.geometry.band;
-  if (band.present() && !(band.centre - 0.5 * band.width > -half_length + c.clamp_length))
-    r.fail("stem.band_width", "", "the refined band (from " + mm(band.centre - 0.5 * band.width) +
-                                      ") must end above the clamp's jaws (to " + mm(-half_length + c.clamp_length) + ")");
   if (band.present() && !(std::abs(band.centre) + 0.5 * band.width < half_length))
     r.fail("stem.band_width", "", "the refined band must lie inside the stem (x -+" + mm(half_length) + ")");
   return c;

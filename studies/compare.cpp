@@ -347,6 +347,9 @@ int compare(const BatchArgs& a) {
     if (!off_blade.empty()) md << "The stem did not break at the blade in " << off_blade << ". ";
     md << "Stubble Rq " << listed(rq_flat) << " mm with the flat face toward the stubble, " << listed(rq_bevel)
        << " mm with the bevel; " << t.why << ".\n";
+  } else {
+    md << "- The flat side leaves a smoother stubble than the bevel: **not tested**: it needs a complete run with a stubble "
+       << "face of each (flat " << rq_flat.size() << ", bevel " << rq_bevel.size() << ").\n";
   }
   std::vector<double> ang, dmg;
   std::string elsewhere;
@@ -367,6 +370,11 @@ int compare(const BatchArgs& a) {
          << "the blade's faces), and those breaks set the damage depth. ";
     md << "The stubble's mean damage depth against the angle over " << ang.size() << " runs (" << range << "): " << t.why
        << (elsewhere.empty() ? "" : ", for what that is worth") << ".\n";
+  } else {
+    // said, not left out: a reader of the report should not have to infer that a finding was not run
+    md << "- A smaller radial angle gives less damage: **not tested**: the comparison has " << ang.size()
+       << " complete run" << (ang.size() == 1 ? "" : "s") << " at a radial angle, and the finding needs two angles or more "
+       << "(compare.radial_angles_deg).\n";
   }
   std::vector<int> drops;
   for (const auto& c : cases)

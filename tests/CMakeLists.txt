@@ -351,14 +351,11 @@ add_test(NAME cli.jaws_in_the_blade_path_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the clamp's jaws \\(to x -11.5 mm\\) reach the blade's path \\(from x -12 mm\\): the lever from the jaws to the blade must be positive"
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "cutting.clamp_length=\"13.5 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/jaws_in_path
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_test(NAME cli.band_into_the_jaws_is_one_clear_error
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "key 'stem.band_width'.*the refined band \\(from -18 mm\\) must end above the clamp's jaws \\(to -15 mm\\)"
-          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"15 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_in_jaws
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# nominally above the jaws (from -14.95 mm), but whole coarse layers take it to -15.82 mm
-add_test(NAME cli.band_rounded_into_the_jaws_is_one_clear_error
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band, rounded out to whole coarse layers, starts at x -15.82 mm, inside the clamp's jaws \\(to x -15 mm\\)"
-          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"8.9 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_rounded_in_jaws
+# A band into the jaws is held by rigid jaws (tests/test_cutting.cpp); with compliant pads, one
+# clear error: nominally above the jaws (from -14.95 mm), whole coarse layers take it to -15.82 mm
+add_test(NAME cli.band_into_compliant_jaws_is_one_clear_error
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band, rounded out to whole coarse layers, starts at x -15.82 mm, inside the clamp's jaws \\(to x -15 mm\\), whose pads are compliant"
+          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"8.9 mm\"" --set cutting.clamp_stiffness_N_per_m=1e6 --out ${PROJECT_BINARY_DIR}/test_out/band_in_compliant_jaws
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.band_narrower_than_the_blade_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band's breakable part \\(x -11.33 to -9.082 mm, two band layers inside its ends\\) must hold the blade's path through the stem \\(x -12 to -9 mm\\)"

@@ -87,3 +87,20 @@ TEST_CASE("The thin wood stem with a refined band parts at the blade", "[.][mach
   CHECK(std::abs(r.free_face.mean_height) < 2e-3);
   CHECK(r.stubble_face.damage_max < 3e-3);
 }
+
+// The band may run into the jaws (docs/machine.md, "The band into the jaws"): rigid jaws hold its
+// spheres as they hold the coarse ones, so a tear along the grain ends at the jaws' edge and not
+// at the band's join zone. Compliant pads are a spring per sphere, which the band's smaller
+// spheres would make stiffer there: one clear error. (A check of the setup only: no stepping.)
+TEST_CASE("A band into rigid jaws is accepted, into compliant pads refused", "[machine][cutting]") {
+  machine::CuttingSetup c = thin_wood_stem();  // jaws to x = -7 mm
+  c.geometry.band.width = 16e-3;               // from x = -8 mm, rounded out to whole coarse layers
+  c.geometry.band.centre = 0;
+  c.geometry.band.rings = 4;
+  CHECK_NOTHROW(machine::check_cutting_setup(c));
+  c.clamp_stiffness = 1e6;
+  CHECK_THROWS_WITH(machine::check_cutting_setup(c),
+                    Catch::Matchers::Contains("inside the clamp's jaws (to x -7 mm), whose pads are compliant"));
+  c.geometry.band.width = 10e-3;  // from x = -5 mm: above the jaws, compliant pads or not
+  CHECK_NOTHROW(machine::check_cutting_setup(c));
+}
