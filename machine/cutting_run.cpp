@@ -201,6 +201,17 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
     clamp.particles.push_back(p);
   }
   const std::vector<int> stubble_held = clamp.particles;  // the stubble's side of the fixture
+  if (hooks.on_note && S.geometry.band.present()) {
+    // the band's spheres are the smaller ones: held by the jaws when the band runs into them
+    double coarse = 0;
+    for (int p : stubble_held) coarse = std::max(coarse, s.model.radius[p]);
+    const auto in_band = std::count_if(stubble_held.begin(), stubble_held.end(),
+                                       [&](int p) { return s.model.radius[p] < 0.99 * coarse; });
+    if (in_band > 0)
+      hooks.on_note("note: the jaws hold " + std::to_string(in_band) + " of the refined band's spheres; a rigid jaw's edge "
+                    "is a stress concentration, which the band's finer lattice resolves more sharply than the coarse "
+                    "stem's, and a section can fail there (docs/machine.md, \"The band into the jaws\")");
+  }
   // held on both sides of the cut: the free end's tip too, in the same fixture
   if (S.top_clamp_length > 0)
     for (int p = 0; p < s.model.size(); ++p) {

@@ -316,9 +316,15 @@ int compare(const BatchArgs& a) {
   // from before that count existed falls back on its stubble face: most of it within one column
   // of the blade's face (torn < 50 %), a test that tightens with the column (a refined band's
   // 0.46 mm columns call a face torn that the coarse stem's 1 mm ones would not).
+  // A stubble face torn whole (100 %: no column of it within one column of the blade's face) did
+  // not part at the blade anywhere, however many of the breaks lie there: the blade cut part of
+  // the section and the rest failed elsewhere, e.g. at the jaws' edge (2026-12-25, a bevel run
+  // with 66 % of its breaks at the blade and its stubble face 9.81 mm below the cut plane, at the
+  // jaws: docs/compare.md, "The band into the jaws").
   auto at_blade = [&](const Case& c) {
     const double f = value(c, "breaks_at_blade_fraction");
-    return std::isnan(f) ? value(c, "stubble_torn_fraction") < 50 : f > 50;
+    const double torn = value(c, "stubble_torn_fraction");
+    return std::isnan(f) ? torn < 50 : f > 50 && !(torn >= 100);
   };
   auto where = [&](const Case& c) {
     const double f = value(c, "breaks_at_blade_fraction");  // NaN in a summary from before the count
@@ -367,7 +373,7 @@ int compare(const BatchArgs& a) {
        << "**. ";
     if (!elsewhere.empty())
       md << "In " << elsewhere << " the stem broke away from the blade (half of its breaks or more farther than 1 mm from "
-         << "the blade's faces), and those breaks set the damage depth. ";
+         << "the blade's faces, or its stubble face torn whole), and those breaks set the damage depth. ";
     md << "The stubble's mean damage depth against the angle over " << ang.size() << " runs (" << range << "): " << t.why
        << (elsewhere.empty() ? "" : ", for what that is worth") << ".\n";
   } else {

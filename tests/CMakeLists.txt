@@ -357,6 +357,11 @@ add_test(NAME cli.band_into_compliant_jaws_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band, rounded out to whole coarse layers, starts at x -15.82 mm, inside the clamp's jaws \\(to x -15 mm\\), whose pads are compliant"
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"8.9 mm\"" --set cutting.clamp_stiffness_N_per_m=1e6 --out ${PROJECT_BINARY_DIR}/test_out/band_in_compliant_jaws
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# ... and with rigid jaws it runs, saying that the jaws hold the band's spheres (a short run: 4 s)
+set(RIGID_JAWS_OUT ${PROJECT_BINARY_DIR}/test_out/band_in_rigid_jaws)
+add_test(NAME cli.band_into_rigid_jaws_runs_and_says_so
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run '${CUT_REDUCED}' --set 'stem.band_width=\"8.9 mm\"' --set 'cutting.max_travel=\"0.05 mm\"' --out '${RIGID_JAWS_OUT}' > '${RIGID_JAWS_OUT}.log' 2>&1 && grep -q \"note: the jaws hold [0-9]* of the refined band's spheres\" '${RIGID_JAWS_OUT}.log' && grep -q '^status,complete' '${RIGID_JAWS_OUT}/summary.csv'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.band_narrower_than_the_blade_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band's breakable part \\(x -11.33 to -9.082 mm, two band layers inside its ends\\) must hold the blade's path through the stem \\(x -12 to -9 mm\\)"
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"2 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/band_narrow
