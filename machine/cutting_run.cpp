@@ -202,9 +202,8 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   }
   const std::vector<int> stubble_held = clamp.particles;  // the stubble's side of the fixture
   if (hooks.on_note && S.geometry.band.present()) {
-    // the band's spheres are the smaller ones: held by the jaws when the band runs into them
-    double coarse = 0;
-    for (int p : stubble_held) coarse = std::max(coarse, s.model.radius[p]);
+    // the band's spheres are smaller than the coarse stem's: held when the band runs into the jaws
+    const double coarse = S.geometry.particle_radius;
     const auto in_band = std::count_if(stubble_held.begin(), stubble_held.end(),
                                        [&](int p) { return s.model.radius[p] < 0.99 * coarse; });
     if (in_band > 0)
