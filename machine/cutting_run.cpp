@@ -7,6 +7,7 @@
 #include "machine/bench_mass.hpp"
 #include "machine/coupling.hpp"
 #include "machine/cut_pieces.hpp"
+#include "machine/fixture_clamp.hpp"
 #include "sim/format.hpp"
 #include "sim/mass_properties.hpp"
 #include "sim/revolution.hpp"
@@ -150,14 +151,7 @@ void check_cutting_setup(const CuttingSetup& S) {
     // The band may run into the jaws: a tear along the grain then ends at the jaws' edge, as in
     // the rig, and not at the band's join zone, which never breaks (docs/machine.md, "The band
     // into the jaws"). Rigid jaws hold each sphere in place, whatever its size; compliant pads
-    // are a spring per sphere (sim/clamp.hpp), which the band's many smaller spheres would make
-    // stiffer than the coarse stem's.
-    if (packing.band_lo < jaws_end - 1e-12 && S.clamp_stiffness > 0)
-      throw sim::UserError("cutting run: the refined band, rounded out to whole coarse layers, starts at x " +
-                           sim::fmt("%.4g", packing.band_lo * 1e3) + " mm, inside the clamp's jaws (to x " +
-                           sim::fmt("%.4g", jaws_end * 1e3) + " mm), whose pads are compliant (cutting.clamp_stiffness_N_per_m " +
-                           sim::fmt("%g", S.clamp_stiffness) + ", a spring per sphere): with compliant pads the band must "
-                           "end above the jaws (narrow stem.band_width or move stem.band_centre toward the cut)");
+    // give each sphere its share of the held volume (machine/fixture_clamp.hpp).
     const double lo = packing.band_lo + 2 * packing.band_layer_pitch, hi = packing.band_hi - 2 * packing.band_layer_pitch;
     if (!(lo <= S.cut_position - blade_reach && hi >= S.cut_position + blade_reach))
       throw sim::UserError("cutting run: the refined band's breakable part (x " + sim::fmt("%.4g", lo * 1e3) + " to " +
@@ -170,7 +164,6 @@ void check_cutting_setup(const CuttingSetup& S) {
 
 CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   check_cutting_setup(S);
-  const double L = S.geometry.length;
   sim::Simulation s;
   s.settings = S.solver;
   s.settings.gravity.setZero();  // the stem's weight is carried by the clamp; it is negligible here
@@ -188,37 +181,18 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
                     sim::fmt("%g", S.rate_max_factor) + " (t_L: the time since a bond's stress ratio rose past 1/2)");
   }
   // the clamp: every sphere of the stubble end, riding with the carriage
-  sim::Clamp clamp;
-  clamp.name = "fixture";
-  clamp.stiffness = S.clamp_stiffness;
-  clamp.lock_rotation = S.clamp_locks_rotation;
-  double outer = 0;  // the outermost sphere centre's distance from the axis
-  for (int p = 0; p < s.model.size(); ++p) outer = std::max(outer, std::hypot(s.state.x[p].y(), s.state.x[p].z()));
-  for (int p = 0; p < s.model.size(); ++p) {
-    if (!(s.state.x[p].x() < -0.5 * L + S.clamp_length)) continue;
-    // gripping the surface only: the spheres within one radius of the outermost ring
-    if (S.clamp_surface_only && std::hypot(s.state.x[p].y(), s.state.x[p].z()) < outer - s.model.radius[p]) continue;
-    clamp.particles.push_back(p);
-  }
-  const std::vector<int> stubble_held = clamp.particles;  // the stubble's side of the fixture
-  if (hooks.on_note && S.geometry.band.present()) {
-    // the band's spheres are smaller than the coarse stem's: held when the band runs into the jaws
-    const double coarse = S.geometry.particle_radius;
-    const auto in_band = std::count_if(stubble_held.begin(), stubble_held.end(),
-                                       [&](int p) { return s.model.radius[p] < 0.99 * coarse; });
-    if (in_band > 0)
-      hooks.on_note("note: the jaws hold " + std::to_string(in_band) + " of the refined band's spheres; a rigid jaw's edge "
-                    "is a stress concentration, which the band's finer lattice resolves more sharply than the coarse "
-                    "stem's, and a section can fail there (docs/machine.md, \"The band into the jaws\")");
-  }
-  // held on both sides of the cut: the free end's tip too, in the same fixture
-  if (S.top_clamp_length > 0)
-    for (int p = 0; p < s.model.size(); ++p) {
-      if (!(s.state.x[p].x() > 0.5 * L - S.top_clamp_length)) continue;
-      if (S.clamp_surface_only && std::hypot(s.state.x[p].y(), s.state.x[p].z()) < outer - s.model.radius[p]) continue;
-      clamp.particles.push_back(p);
-    }
-  const int ci = s.add_clamp(clamp);
+  FixtureClamp fixture = make_fixture_clamp(S, s, specimen);
+  const std::vector<int> stubble_held = fixture.stubble_held;
+  if (hooks.on_note && fixture.band_spheres_held > 0)
+    hooks.on_note("note: the jaws hold " + std::to_string(fixture.band_spheres_held) + " of the refined band's spheres" +
+                  (S.clamp_stiffness > 0
+                       ? "; the pads' springs, a stiffness per unit of held volume, sum to " +
+                             sim::fmt("%.4g", fixture.pad_stiffness) + " N/m, " + sim::fmt("%.4g", fixture.band_pad_stiffness) +
+                             " N/m of it on the band's spheres"
+                       : std::string("; a rigid jaw's edge is a stress concentration, which the band's finer lattice "
+                                     "resolves more sharply than the coarse stem's, and a section can fail there")) +
+                  " (docs/machine.md, \"The band into the jaws\")");
+  const int ci = s.add_clamp(std::move(fixture.clamp));
   // the cutter: where the placement puts it
   BenchSpec b = S.bench;
   b.feed_direction = sim::Vec3::UnitY();
@@ -270,7 +244,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   res.dem_dt = s.dt;
   res.selective_scaling = s.selective_scaling_report();
   res.particles = s.model.size();
-  res.clamped = static_cast<int>(clamp.particles.size());
+  res.clamped = static_cast<int>(s.clamps[ci].particles.size());
   res.initial_bonds = static_cast<long>(s.bonds.intact.size());
   const double max_travel = S.max_travel > 0 ? S.max_travel : S.geometry.diameter + S.approach_gap + 2e-3;
   res.min_cutter_rpm = 1e300;

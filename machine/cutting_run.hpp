@@ -42,7 +42,7 @@ struct CuttingSetup {
   double cut_position = -20e-3;     // m, x of the cut plane
   double clamp_length = 20e-3;      // m, of the stubble end in the fixture
   double top_clamp_length = 0;      // m, of the free end's tip also held by the fixture (0: the free end is free)
-  double clamp_stiffness = 0;       // N/m per clamped sphere (the jaws' pads, sim/clamp.hpp); 0: rigid
+  double clamp_stiffness = 0;       // N/m per clamped sphere of geometry.particle_radius, a band's by held volume (machine/fixture_clamp.hpp); 0: rigid
   bool clamp_surface_only = false;   // the jaws hold the outer ring of spheres only (the bark), the core rides on its bonds
   bool clamp_locks_rotation = true;  // a rigid clamp also holds its spheres' spin (sim/clamp.hpp)
   double radial_angle = 0;          // rad, where on the rim the stem meets the cutter (0: head-on, the rim point on the line of feed)

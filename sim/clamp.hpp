@@ -6,8 +6,11 @@
 // cross its boundary; forces between two clamped particles cancel in the sum).
 // Compliant (stiffness > 0): jaws with pads, as a Winkler foundation. Each clamped particle is
 // tied to its anchor (its start position, moved with the clamp) by a spring-damper,
-//   F = k (x_anchor - x) + c (v_clamp - v),  c = 2 zeta sqrt(k m),
-// and is otherwise free; the load cell reads minus the sum of these forces. The load then
+//   F = k_p (x_anchor - x) + c_p (v_clamp - v),  k_p = stiffness s_p,  c_p = 2 zeta sqrt(k_p m),
+// and is otherwise free; the load cell reads minus the sum of these forces. s_p is the
+// particle's share (spring_share; 1 when not given): a pad of a stiffness per unit of held
+// volume gives each particle the volume it stands for, so that a finer packing in the jaws
+// (more, smaller particles) does not make the pads stiffer. The load then
 // passes into the jaws along the whole clamped length instead of all at the jaws' edge, where
 // a rigid clamp makes the lattice's weakest section.
 #include <string>
@@ -31,14 +34,16 @@ struct Clamp {
   std::vector<int> particles;  // indices
   PrescribedMotion motion;     // translation only (motion.angular must be zero)
   bool external_motion = false;  // velocity set from outside each step (a coupled body of machine/)
-  double stiffness = 0;              // N/m per particle; 0: rigid
+  double stiffness = 0;              // N/m per particle of share 1; 0: rigid
+  std::vector<double> spring_share;  // compliant: each particle's spring over `stiffness` (> 0; empty: 1 each)
   // Rigid clamps: hold the particles' rotation too (true), or let them turn on their bonds
   // (false). A lattice sphere's spin is not the material's: a jaw grips the stem, not the spin
   // of each sphere, and locking it bends the bonds of the first free layer.
   bool lock_rotation = true;
   double damping_ratio = 1.0;        // of each particle's spring (compliant clamps only)
   std::vector<Vec3> anchor;          // compliant: the particles' start positions (set by add_clamp)
-  std::vector<double> damping;       // compliant: each spring's c = 2 zeta sqrt(k m), N s/m (set by add_clamp)
+  std::vector<double> spring;        // compliant: each particle's k_p, N/m (set by add_clamp)
+  std::vector<double> damping;       // compliant: each spring's c_p = 2 zeta sqrt(k_p m), N s/m (set by add_clamp)
 
   ClampState state;
 };

@@ -24,13 +24,22 @@ int Simulation::add_clamp(Clamp c) {
   if (c.particles.empty()) throw UserError("clamp '" + c.name + "' holds no particle");
   if (!(c.stiffness >= 0) || !(c.damping_ratio >= 0))
     throw UserError("clamp '" + c.name + "': stiffness and damping ratio must be >= 0");
+  if (!c.spring_share.empty() && c.spring_share.size() != c.particles.size())
+    throw UserError("clamp '" + c.name + "': " + std::to_string(c.spring_share.size()) + " spring shares for " +
+                    std::to_string(c.particles.size()) + " particles");
+  for (double share : c.spring_share)
+    if (!(share > 0 && std::isfinite(share))) throw UserError("clamp '" + c.name + "': a spring share must be > 0 and finite");
   c.anchor.clear();
+  c.spring.clear();
   c.damping.clear();
-  for (int p : c.particles) {
+  for (size_t k = 0; k < c.particles.size(); ++k) {
+    const int p = c.particles[k];
     if (p < 0 || p >= model.size()) throw UserError("clamp '" + c.name + "': particle index out of range");
     if (c.stiffness > 0) {
+      const double kp = c.stiffness * (c.spring_share.empty() ? 1.0 : c.spring_share[k]);
       c.anchor.push_back(state.x[p]);
-      c.damping.push_back(2 * c.damping_ratio * std::sqrt(c.stiffness * model.mass[p]));
+      c.spring.push_back(kp);
+      c.damping.push_back(2 * c.damping_ratio * std::sqrt(kp * model.mass[p]));
     } else if (c.lock_rotation) {
       model.fix(p);
     } else {
@@ -58,7 +67,7 @@ ParticleStepLimits Simulation::particle_step_limits() const {
     kr[i] += k_rot; kr[j] += k_rot;
   }
   for (const auto& c : clamps)  // a compliant clamp's springs stiffen its particles
-    for (int p : c.particles) kt[p] += c.stiffness;
+    for (size_t k = 0; k < c.spring.size(); ++k) kt[c.particles[k]] += c.spring[k];
   ParticleStepLimits l;
   l.translation.assign(n, 1e300);
   l.rotation.assign(n, 1e300);

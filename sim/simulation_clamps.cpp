@@ -25,7 +25,7 @@ void clamp_springs(std::vector<Clamp>& clamps, ParticleState& state) {
     Vec3 sum = Vec3::Zero();
     for (size_t k = 0; k < c.particles.size(); ++k) {
       const int p = c.particles[k];
-      const Vec3 f = c.stiffness * (c.anchor[k] + c.state.displacement - state.x[p]) + c.damping[k] * (c.state.velocity - state.v[p]);
+      const Vec3 f = c.spring[k] * (c.anchor[k] + c.state.displacement - state.x[p]) + c.damping[k] * (c.state.velocity - state.v[p]);
       state.f[p] += f;
       sum -= f;
     }

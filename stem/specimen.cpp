@@ -114,6 +114,7 @@ SpecimenInfo build_specimen(sim::Simulation& s, const Packing& p, double v_stem,
     v_spheres -= v_band_spheres;
     v_stem -= v_band;
   }
+  info.band_fill = band_fill;
   auto sphere_density = [&](double rho) { return mat.mass_from_bulk ? rho * v_stem / v_spheres : rho; };
   info.particle_density = sphere_density(mat.stem.density);
   info.z_min = 1e300;

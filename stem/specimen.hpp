@@ -76,6 +76,10 @@ struct SpecimenInfo {
   // the bond parameters as built (after BondSpec::scaled_to)
   double particle_radius = 0, bond_kn = 0, bond_ks = 0, bond_disk_radius = 0;  // m, N/m^3, N/m^3, m
   double bond_sigma_max = 0, bond_tau_max = 0;  // Pa
+  // The stem's volume a band sphere stands for, per unit of its own volume, over a coarse
+  // sphere's (the band's lattice fills space more densely; 1 without a band): a sphere of radius
+  // r stands for (r / particle_radius)^3 x band_fill of a coarse sphere's share of the stem.
+  double band_fill = 1;
   std::string band;  // the refined band and its bond values, for the run log ("" = none)
   std::string band_warning;  // stem::band_toughness_warning's, for the run log ("" = none)
 };

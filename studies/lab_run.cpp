@@ -199,7 +199,8 @@ int run_cutting_scenario(scenario::ScenarioReader& reader, const RunArgs& a, con
   std::printf("[%s] the clamp holds %d spheres (%s%s, %s)\n", name.c_str(), r.clamped,
               setup.clamp_surface_only ? "the outer ring only" : "all of the stubble end",
               setup.top_clamp_length > 0 ? (" and of the free end's last " + sim::fmt("%.3g", setup.top_clamp_length * 1e3) + " mm").c_str() : "",
-              setup.clamp_stiffness > 0 ? ("compliant, " + sim::fmt("%.3g", setup.clamp_stiffness) + " N/m per sphere").c_str() : "rigid");
+              setup.clamp_stiffness > 0 ? ("compliant, " + sim::fmt("%.3g", setup.clamp_stiffness) + " N/m per sphere of the stem's " +
+                                            sim::fmt("%.3g", setup.geometry.particle_radius * 1e3) + " mm radius, a smaller one's by its held volume").c_str() : "rigid");
   std::printf("[%s] bodies: cutter %.3f kg, %.4f kg m^2%s; carriage %.3f kg%s; motor rotor %.4f kg m^2\n", name.c_str(),
               r.cutter_mass, r.cutter_inertia,
               setup.cutter_mass_given || setup.cutter_inertia_given ? " (scenario)" : " (cutter mesh and driven pulley at the steel's density)",

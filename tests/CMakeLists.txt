@@ -351,11 +351,12 @@ add_test(NAME cli.jaws_in_the_blade_path_is_one_clear_error
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the clamp's jaws \\(to x -11.5 mm\\) reach the blade's path \\(from x -12 mm\\): the lever from the jaws to the blade must be positive"
           ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "cutting.clamp_length=\"13.5 mm\"" --out ${PROJECT_BINARY_DIR}/test_out/jaws_in_path
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# A band into the jaws is held by rigid jaws (tests/test_cutting.cpp); with compliant pads, one
-# clear error: nominally above the jaws (from -14.95 mm), whole coarse layers take it to -15.82 mm
-add_test(NAME cli.band_into_compliant_jaws_is_one_clear_error
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "the refined band, rounded out to whole coarse layers, starts at x -15.82 mm, inside the clamp's jaws \\(to x -15 mm\\), whose pads are compliant"
-          ${PROJECT_BINARY_DIR}/stemcut run ${CUT_REDUCED} --set "stem.band_width=\"8.9 mm\"" --set cutting.clamp_stiffness_N_per_m=1e6 --out ${PROJECT_BINARY_DIR}/test_out/band_in_compliant_jaws
+# A band into the jaws (nominally above them, from -14.95 mm; whole coarse layers take it to
+# -15.82 mm, into the jaws to -15 mm): on compliant pads it runs, and the log gives the pads' springs
+# by held volume (machine/fixture_clamp.hpp; a short run: 4 s)
+set(PAD_JAWS_OUT ${PROJECT_BINARY_DIR}/test_out/band_in_compliant_jaws)
+add_test(NAME cli.band_into_compliant_jaws_runs_and_says_so
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run '${CUT_REDUCED}' --set 'stem.band_width=\"8.9 mm\"' --set cutting.clamp_stiffness_N_per_m=1e6 --set 'cutting.max_travel=\"0.05 mm\"' --out '${PAD_JAWS_OUT}' > '${PAD_JAWS_OUT}.log' 2>&1 && grep -q \"note: the jaws hold [0-9]* of the refined band's spheres; the pads' springs, a stiffness per unit of held volume, sum to [0-9.e+]* N/m\" '${PAD_JAWS_OUT}.log' && grep -q '^status,complete' '${PAD_JAWS_OUT}/summary.csv'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # ... and with rigid jaws it runs, saying that the jaws hold the band's spheres (a short run: 4 s)
 set(RIGID_JAWS_OUT ${PROJECT_BINARY_DIR}/test_out/band_in_rigid_jaws)

@@ -9,7 +9,7 @@ expect() { grep -q "$1" || { echo "expected: $1"; exit 1; }; }
 if [ "$mode" = grip ]; then
 short grip_all | expect 'the clamp holds 170 spheres (all of the stubble end, rigid)'
 short grip_surface --set cutting.clamp_grip=surface --set cutting.clamp_stiffness_N_per_m=1e6 \
-  | expect 'the clamp holds 100 spheres (the outer ring only, compliant, 1e+06 N/m per sphere)'
+  | expect 'the clamp holds 100 spheres (the outer ring only, compliant, 1e+06 N/m per sphere of the stem.s 0.5 mm radius, a smaller one.s by its held volume)'
 else
 short top_clamp --set 'cutting.top_clamp_length="10 mm"' \
   | expect 'the clamp holds 340 spheres (all of the stubble end and of the free end.s last 10 mm, rigid)'

@@ -42,6 +42,33 @@ TEST_CASE("Compliant clamp: bad stiffness is a clear error", "[clamp][input]") {
   c.particles = {0};
   c.stiffness = -1;
   CHECK_THROWS_WITH(s.add_clamp(c), Catch::Contains("clamp 'jaw': stiffness and damping ratio must be >= 0"));
+  c.stiffness = 1e5;
+  c.spring_share = {1.0, 1.0};
+  CHECK_THROWS_WITH(s.add_clamp(c), Catch::Contains("clamp 'jaw': 2 spring shares for 1 particles"));
+  c.spring_share = {0.0};
+  CHECK_THROWS_WITH(s.add_clamp(c), Catch::Contains("clamp 'jaw': a spring share must be > 0 and finite"));
+}
+
+TEST_CASE("Compliant clamp: a sphere's spring share scales its spring, F / (k s)", "[clamp]") {
+  sim::Simulation s;
+  testing::two_materials(s, 0.5, 0.3, 0.0);
+  s.settings.gravity.setZero();
+  const int p = testing::add_sphere(s, 0.5e-3, sim::Vec3::Zero());
+  const int q = testing::add_sphere(s, 0.5e-3, sim::Vec3(0, 5e-3, 0));  // apart: no contact
+  const double k = 1e5, F = 2.0, share = 0.25;                         // N/m, N, -
+  s.external_force.assign(2, sim::Vec3(F, 0, 0));
+  sim::Clamp c;
+  c.name = "jaw";
+  c.particles = {p, q};
+  c.stiffness = k;
+  c.spring_share = {1.0, share};
+  const int ci = s.add_clamp(c);
+  s.prepare();
+  const double period = 2 * sim::kPi * std::sqrt(s.model.mass[p] / (share * k));
+  while (s.time < 20 * period) s.step();
+  CHECK(s.state.x[p].x() == Approx(F / k).epsilon(1e-4));
+  CHECK(s.state.x[q].x() == Approx(F / (share * k)).epsilon(1e-4));
+  CHECK(s.clamps[ci].state.force.x() == Approx(2 * F).epsilon(1e-4));
 }
 
 TEST_CASE("Rigid clamp with free rotation: the sphere follows the clamp and turns under a torque", "[clamp]") {

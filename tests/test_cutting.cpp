@@ -4,10 +4,13 @@
 // belt and spinning at 600 rpm, meets the stem as the carriage feeds it: bonds break, the
 // sensor records a resistance, the cutter slows under load, and the free end comes off.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "machine/cutter_mesh.hpp"
 #include "machine/cutting_run.hpp"
+#include "machine/fixture_clamp.hpp"
+#include "stem/packing.hpp"
 
 namespace {
 machine::CuttingSetup thin_wood_stem() {
@@ -90,17 +93,43 @@ TEST_CASE("The thin wood stem with a refined band parts at the blade", "[.][mach
 
 // The band may run into the jaws (docs/machine.md, "The band into the jaws"): rigid jaws hold its
 // spheres as they hold the coarse ones, so a tear along the grain ends at the jaws' edge and not
-// at the band's join zone. Compliant pads are a spring per sphere, which the band's smaller
-// spheres would make stiffer there: one clear error. (A check of the setup only: no stepping.)
-TEST_CASE("A band into rigid jaws is accepted, into compliant pads refused", "[machine][cutting]") {
+// at the band's join zone. Compliant pads give each sphere its share of the held volume
+// (machine/fixture_clamp.hpp): a spring per sphere would make the band's many small spheres
+// stiffer than the coarse stem's. (The setup and the fixture only: no stepping.)
+TEST_CASE("A band into the jaws: rigid or on pads, whose stiffness stays the held volume's", "[machine][cutting]") {
   machine::CuttingSetup c = thin_wood_stem();  // jaws to x = -7 mm
-  c.geometry.band.width = 16e-3;               // from x = -8 mm, rounded out to whole coarse layers
+  c.clamp_stiffness = 1e6;                      // N/m per sphere of the stem's given radius
+  // the fixture, and the length of stem its spheres stand for: from the stubble end to the top of
+  // the highest held layer (each sphere's layer is its lattice's pitch along the axis)
+  double held_length = 0;
+  auto fixture = [&held_length](const machine::CuttingSetup& setup) {
+    sim::Simulation s;
+    const stem::SpecimenInfo info = stem::build_cylinder_specimen(s, setup.geometry, setup.materials, setup.bond);
+    const stem::Packing packing = stem::pack_cylinder(setup.geometry);
+    machine::FixtureClamp f = machine::make_fixture_clamp(setup, s, info);
+    double top = -0.5 * setup.geometry.length;
+    for (int p : f.stubble_held) {
+      const bool band = s.model.radius[p] < 0.99 * setup.geometry.particle_radius;
+      top = std::max(top, s.state.x[p].x() + 0.5 * (band ? packing.band_layer_pitch : packing.layer_thickness));
+    }
+    held_length = top + 0.5 * setup.geometry.length;
+    return f;
+  };
+  const machine::FixtureClamp uniform = fixture(c);
+  const double uniform_length = held_length;
+  c.geometry.band.width = 16e-3;  // from x = -8 mm, rounded out to whole coarse layers
   c.geometry.band.centre = 0;
   c.geometry.band.rings = 4;
   CHECK_NOTHROW(machine::check_cutting_setup(c));
-  c.clamp_stiffness = 1e6;
-  CHECK_THROWS_WITH(machine::check_cutting_setup(c),
-                    Catch::Matchers::Contains("inside the clamp's jaws (to x -7 mm), whose pads are compliant"));
-  c.geometry.band.width = 10e-3;  // from x = -5 mm: above the jaws, compliant pads or not
-  CHECK_NOTHROW(machine::check_cutting_setup(c));
+  const machine::FixtureClamp banded = fixture(c);
+  // the jaws hold many more, smaller spheres, and the pads are as stiff per unit of held length as
+  // the uniform stem's
+  CHECK(banded.band_spheres_held > 0);
+  CHECK(banded.clamp.particles.size() > uniform.clamp.particles.size());
+  CHECK(1e6 * banded.clamp.particles.size() > 1.5 * uniform.pad_stiffness);  // what a spring per sphere would give
+  CHECK(uniform.pad_stiffness == Approx(1e6 * uniform.clamp.particles.size()));
+  CHECK(banded.pad_stiffness / held_length == Approx(uniform.pad_stiffness / uniform_length).epsilon(0.01));
+  CHECK(banded.band_pad_stiffness < 0.5 * banded.pad_stiffness);
+  c.clamp_stiffness = 0;  // rigid jaws: no springs
+  CHECK(fixture(c).clamp.spring_share.empty());
 }
