@@ -228,6 +228,10 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   // carriage, its drive and the stem here, from the start
   b.feed_ramp = 0;
   for (auto& v : s.state.v) v = b.feed_speed * b.feed_direction;
+  // and the clamp, before prepare() evaluates the first forces: a compliant clamp's dampers pull
+  // its spheres toward the clamp's velocity, and at rest they would kick every held sphere back
+  // (by some 5 mm/s on the main job's stem), which also kept the stem from coasting to the blade
+  s.clamps[ci].state.velocity = b.feed_speed * b.feed_direction;
   s.prepare();
   if (hooks.on_note && s.selective_scaling_report().listed > 0) hooks.on_note(s.selective_scaling_report().describe());
   const std::vector<sim::Vec3> x0 = s.state.x;  // the reference configuration, for the faces

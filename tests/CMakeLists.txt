@@ -353,11 +353,11 @@ add_test(NAME cli.jaws_in_the_blade_path_is_one_clear_error
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # A band into the jaws (nominally above them, from -14.95 mm; whole coarse layers take it to
 # -15.82 mm, into the jaws to -15 mm): on compliant pads it runs, and the log gives the pads' springs
-# by held volume (machine/fixture_clamp.hpp). A 4-ring band: a stem on pads does not coast to the
-# blade (sim/simulation_coast.cpp), so the default 10-ring band would take 160 s; this, 2 s.
+# by held volume (machine/fixture_clamp.hpp); and the stem on pads coasts to the blade (its one step
+# taken as a drift, sim/simulation_coast.cpp: 4 s; stepped, 160 s)
 set(PAD_JAWS_OUT ${PROJECT_BINARY_DIR}/test_out/band_in_compliant_jaws)
 add_test(NAME cli.band_into_compliant_jaws_runs_and_says_so
-  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run '${CUT_REDUCED}' --set 'stem.band_width=\"8.9 mm\"' --set stem.band_rings=4 --set cutting.clamp_stiffness_N_per_m=1e6 --set 'cutting.max_travel=\"0.05 mm\"' --out '${PAD_JAWS_OUT}' > '${PAD_JAWS_OUT}.log' 2>&1 && grep -q \"note: the jaws hold [0-9]* of the refined band's spheres; the pads' springs, a stiffness per unit of held volume, sum to [0-9.e+]* N/m\" '${PAD_JAWS_OUT}.log' && grep -q '^status,complete' '${PAD_JAWS_OUT}/summary.csv'"
+  COMMAND sh -c "'${PROJECT_BINARY_DIR}/stemcut' run '${CUT_REDUCED}' --set 'stem.band_width=\"8.9 mm\"' --set cutting.clamp_stiffness_N_per_m=1e6 --set 'cutting.max_travel=\"0.05 mm\"' --out '${PAD_JAWS_OUT}' > '${PAD_JAWS_OUT}.log' 2>&1 && grep -q \"note: the jaws hold [0-9]* of the refined band's spheres; the pads' springs, a stiffness per unit of held volume, sum to [0-9.e+]* N/m\" '${PAD_JAWS_OUT}.log' && grep -q '^status,complete' '${PAD_JAWS_OUT}/summary.csv' && grep -q '^dem_steps_coasted,[1-9]' '${PAD_JAWS_OUT}/summary.csv'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # ... and with rigid jaws it runs, saying that the jaws hold the band's spheres (a short run: 4 s)
 set(RIGID_JAWS_OUT ${PROJECT_BINARY_DIR}/test_out/band_in_rigid_jaws)
