@@ -182,7 +182,7 @@ CuttingResult run_cutting(const CuttingSetup& S, const CuttingHooks& hooks) {
   }
   // the clamp: every sphere of the stubble end, riding with the carriage
   FixtureClamp fixture = make_fixture_clamp(S, s, specimen);
-  const std::vector<int> stubble_held = fixture.stubble_held;
+  const std::vector<int> stubble_held = std::move(fixture.stubble_held);
   if (hooks.on_note && fixture.band_spheres_held > 0)
     hooks.on_note("note: the jaws hold " + std::to_string(fixture.band_spheres_held) + " of the refined band's spheres" +
                   (S.clamp_stiffness > 0

@@ -320,17 +320,22 @@ int compare(const BatchArgs& a) {
   // not part at the blade anywhere, however many of the breaks lie there: the blade cut part of
   // the section and the rest failed elsewhere, e.g. at the jaws' edge (2026-12-25, a bevel run
   // with 66 % of its breaks at the blade and its stubble face 9.81 mm below the cut plane, at the
-  // jaws: docs/compare.md, "The band into the jaws").
+  // jaws: docs/compare.md, "The band into the jaws"). A run whose free end never came off was not
+  // severed at all (2026-12-25, bevel runs on compliant pads: 66-68 % of the breaks at the blade,
+  // the stubble torn inside the jaws); it has no faces, and leaving it out of a finding silently
+  // would test the finding on the repeats that did part.
+  auto separated = [&](const Case& c) { return !(num(c, "travel_at_separation") < 0); };  // NaN: a summary from before it
   auto at_blade = [&](const Case& c) {
     const double f = value(c, "breaks_at_blade_fraction");
     const double torn = value(c, "stubble_torn_fraction");
-    return std::isnan(f) ? torn < 50 : f > 50 && !(torn >= 100);
+    return separated(c) && (std::isnan(f) ? torn < 50 : f > 50 && !(torn >= 100));
   };
   auto where = [&](const Case& c) {
     const double f = value(c, "breaks_at_blade_fraction");  // NaN in a summary from before the count
-    return c.id + " (" + (std::isnan(f) ? std::string() : sim::fmt("%.0f", f) + " % of the breaks at the blade; ") + "stubble face " +
-           sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
-           sim::fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)";
+    return c.id + " (" + (std::isnan(f) ? std::string() : sim::fmt("%.0f", f) + " % of the breaks at the blade; ") +
+           (separated(c) ? "stubble face " + sim::fmt("%+.2f", value(c, "stubble_mean_height")) + " mm from the cut plane, torn " +
+                               sim::fmt("%.0f", value(c, "stubble_torn_fraction")) + " %)"
+                         : std::string("the free end not separated)"));
   };
   auto verdict = [](const calibration::FindingTest& t) { return std::string(calibration::verdict_name(t.verdict)); };
   std::vector<double> rq_flat, rq_bevel;
@@ -359,12 +364,13 @@ int compare(const BatchArgs& a) {
   }
   std::vector<double> ang, dmg;
   std::string elsewhere;
-  for (const auto& c : cases)
-    if (c.group == "radial_angle" && complete(c) && !std::isnan(value(c, "stubble_damage_mean"))) {
-      ang.push_back(c.angle);
-      dmg.push_back(value(c, "stubble_damage_mean"));
-      if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + c.id;
-    }
+  for (const auto& c : cases) {
+    if (c.group != "radial_angle" || !complete(c)) continue;
+    if (!at_blade(c)) elsewhere += (elsewhere.empty() ? "" : ", ") + c.id;
+    if (std::isnan(value(c, "stubble_damage_mean"))) continue;  // not separated: no face
+    ang.push_back(c.angle);
+    dmg.push_back(value(c, "stubble_damage_mean"));
+  }
   if (ang.size() >= 2) {
     const auto t = calibration::claim_rising(ang, dmg);
     const std::string range = sim::fmt("%g", *std::min_element(ang.begin(), ang.end())) + " to " +
@@ -373,7 +379,7 @@ int compare(const BatchArgs& a) {
        << "**. ";
     if (!elsewhere.empty())
       md << "In " << elsewhere << " the stem broke away from the blade (half of its breaks or more farther than 1 mm from "
-         << "the blade's faces, or its stubble face torn whole), and those breaks set the damage depth. ";
+         << "the blade's faces, its stubble face torn whole, or its free end not separated), and those breaks set the damage depth. ";
     md << "The stubble's mean damage depth against the angle over " << ang.size() << " runs (" << range << "): " << t.why
        << (elsewhere.empty() ? "" : ", for what that is worth") << ".\n";
   } else {

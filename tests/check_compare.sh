@@ -34,4 +34,10 @@ mkdir -p "$out.jobs"
 test "$(wc -l < "$out.jobs/jobs.txt")" -eq 3 || { cat "$out.log3"; cat "$out.jobs/jobs.txt"; exit 1; }
 grep -q "cutting.radial_angle" "$out.jobs/jobs.txt"
 test ! -e "$out.jobs/01_flat_to_stubble/summary.csv"
-echo "compare ok: 4 cases in 3 runs, table, findings, plots; resumed; a stale run redone; job list of 3"
+# a run whose free end did not come off was not severed at the blade, however many of its breaks
+# lie there: the bevel's summary edited to say so (its stamp unchanged: resumed, not rerun)
+sed -i 's/^travel_at_separation,[^,]*,/travel_at_separation,-1,/' "$out/02_bevel_to_stubble/summary.csv"
+"$exe" compare scenarios/tests/reduced/compare.toml --out "$out" > "$out.log4" 2>&1 || { cat "$out.log4"; exit 1; }
+grep -q "smoother stubble than the bevel: \*\*not testable here\*\*. The stem did not break at the blade in 02_bevel_to_stubble ([0-9]* % of the breaks at the blade; the free end not separated)" "$out/compare.md" \
+  || { grep "smoother" "$out/compare.md"; exit 1; }
+echo "compare ok: 4 cases in 3 runs, table, findings, plots; resumed; a stale run redone; job list of 3; a run not separated is not at the blade"
